@@ -370,8 +370,10 @@ def _rnea_block(q, qd, qdd, bodies, minus_gravity, force_env, moment_env, force_
     return tau1, tau2, tau3, tau4, tau5
 
 
-def _body_parameters(segments: ArmSegments, tool_distance_m: float, held_mass_kg: float):
-    """Mass, first moment and inertia about the link origin of links 3 and 5 ([2], Eq. 9)."""
+def _body_parameters(segments: ArmSegments, tool_distance_m: float,
+                     held_mass_kg: float | np.ndarray):
+    """Mass, first moment and inertia about the link origin of links 3 and 5 ([2], Eq. 9);
+    those of link 5 are arrays when the held mass is given per frame."""
     upper, fore = segments.upper_arm, segments.forearm
     # Link 3's origin is the elbow and z3 points to the shoulder, which is at (0, 0, h_u):
     # the upper arm's centre of mass is at z = h_u - (its distance from the shoulder).
@@ -531,3 +533,113 @@ def inverse_dynamics(
         for j, tau_j in enumerate(torques):
             tau[chunk, j] = tau_j
     return tau if any(batched) else tau[0]
+
+
+def inverse_dynamics_rows(
+    q_rad,
+    qd_rad_s,
+    qdd_rad_s2,
+    segments: ArmSegments,
+    *,
+    tool_distance_m: float,
+    held_mass_kg=0.0,
+    force_on_hand_base_n=None,
+    moment_on_hand_base_nm=None,
+    force_along_forearm_n=0.0,
+    gravity_m_s2=GRAVITY_BASE_M_S2,
+    chunk_size: int = 8_192,
+    out: np.ndarray | None = None,
+) -> np.ndarray:
+    """:func:`inverse_dynamics` for inputs held joint by joint: one row per joint, one column
+    per frame, and the torques returned the same way.
+
+    The Newton–Euler kernel works on one contiguous row per vector component; a caller that
+    already holds its series as rows (:mod:`ergofatigue.motion` builds them so) skips the
+    transposes into and out of the kernel that :func:`inverse_dynamics` makes for (N, 5)
+    inputs. Same kernel, same operations per frame: the torques equal
+    ``inverse_dynamics(q_rad.T, qd_rad_s.T, qdd_rad_s2.T, ...).T`` exactly.
+
+    Parameters
+    ----------
+    q_rad, qd_rad_s, qdd_rad_s2 : array_like, shape (5, N)
+        DH joint angles [rad], velocities [rad/s] and accelerations [rad/s²], row j for q_(j+1).
+    segments, tool_distance_m, gravity_m_s2
+        As :func:`inverse_dynamics`.
+    held_mass_kg : float or array_like, shape (N,), optional
+        Point mass [kg] held at the tool point, constant or per frame (a load schedule changes
+        it between frames; per frame, the frames need not be split by mass).
+    force_on_hand_base_n, moment_on_hand_base_nm : array_like, shape (3,) or (3, N), optional
+        Force [N] at the tool point and moment [N·m] on the hand, base-frame axes: constant, or
+        one row per component.
+    force_along_forearm_n : float or array_like, shape (N,), optional
+        As :func:`inverse_dynamics` (+z5, through the elbow).
+    chunk_size : int, optional
+        Frames per kernel call (working set near the CPU caches; see :func:`inverse_dynamics`).
+        Results do not depend on it.
+    out : numpy.ndarray, shape (5, N), optional
+        Where to write the torques (each row may be a strided view of a larger array).
+
+    Returns
+    -------
+    numpy.ndarray, shape (5, N)
+        Torque τ_j [N·m] about +z_j in the DH sign convention, row j for joint j + 1.
+    """
+    rows = [np.asarray(v, dtype=np.float64) for v in (q_rad, qd_rad_s, qdd_rad_s2)]
+    for name, value in zip(("q_rad", "qd_rad_s", "qdd_rad_s2"), rows, strict=True):
+        if value.shape != rows[0].shape or value.ndim != 2 or value.shape[0] != 5:
+            raise ValueError(f"{name}: expected shape (5, N) like q_rad, got {value.shape}")
+    n_frames = rows[0].shape[1]
+    wrench = {}
+    for name, value in (("force_on_hand_base_n", force_on_hand_base_n),
+                        ("moment_on_hand_base_nm", moment_on_hand_base_nm)):
+        if value is None:
+            continue
+        array = np.asarray(value, dtype=np.float64)
+        # A constant vector as (3, 1): it broadcasts in the kernel as inverse_dynamics's do.
+        array = array.reshape(3, 1) if array.shape == (3,) else array
+        if array.shape not in ((3, 1), (3, n_frames)):
+            raise ValueError(f"{name}: expected shape (3,) or (3, {n_frames}), got {array.shape}")
+        wrench[name] = array
+    held = np.asarray(held_mass_kg, dtype=np.float64)
+    if held.ndim > 1 or (held.ndim == 1 and held.size != n_frames):
+        raise ValueError(f"held_mass_kg: expected a scalar or shape ({n_frames},), got "
+                         f"{held.shape}")
+    axial = np.asarray(force_along_forearm_n, dtype=np.float64).reshape(-1)
+    if axial.size not in (1, n_frames):
+        raise ValueError(f"force_along_forearm_n: expected a scalar or shape ({n_frames},), "
+                         f"got {np.shape(force_along_forearm_n)}")
+    gravity = np.asarray(gravity_m_s2, dtype=np.float64)
+    if gravity.shape != (3,):
+        raise ValueError(f"gravity_m_s2: expected shape (3,), got {gravity.shape}")
+    if chunk_size < 1:
+        raise ValueError(f"chunk_size: must be at least 1, got {chunk_size}")
+    if out is None:
+        out = np.empty((5, n_frames))
+    elif out.shape != (5, n_frames):
+        raise ValueError(f"out: expected shape (5, {n_frames}), got {out.shape}")
+
+    # Link 5's mass, first moment and inertia are per frame when the held mass is: the same
+    # arithmetic, elementwise (so a constant array gives the very numbers of the scalar).
+    link3, link5 = _body_parameters(segments, tool_distance_m,
+                                    float(held) if held.ndim == 0 else held)
+    minus_gravity = tuple(-float(g) for g in gravity)
+    force_env = wrench.get("force_on_hand_base_n")
+    moment_env = wrench.get("moment_on_hand_base_nm")
+    for start in range(0, n_frames, chunk_size):
+        chunk = slice(start, min(start + chunk_size, n_frames))
+        # Constant loads ((3, 1), size 1) broadcast; per-frame ones are cut to the chunk.
+        f_env, n_env = (None if v is None else tuple(v if v.shape[1] == 1 else v[:, chunk])
+                        for v in (force_env, moment_env))
+        bodies = (link3, link5 if held.ndim == 0 else
+                  tuple(v[chunk] if isinstance(v, np.ndarray) else v for v in link5))
+        torques = _rnea_block(
+            *(r[:, chunk] for r in rows),
+            bodies,
+            minus_gravity,
+            f_env,
+            n_env,
+            axial if axial.size == 1 else axial[chunk],
+        )
+        for j, tau_j in enumerate(torques):
+            out[j, chunk] = tau_j
+    return out

@@ -1,7 +1,8 @@
-"""Evaluating many task files: expand folders, evaluate each (in parallel if asked), collect.
+"""Evaluating many task files: expand folders, evaluate each (in parallel if asked), in order.
 
 Results come back in the order of the files, whatever the number of processes, so ``--jobs 1``
-and ``--jobs N`` give identical reports.
+and ``--jobs N`` give identical reports. :func:`iter_outcomes` yields them one by one, so a
+report can be written as they arrive instead of holding every result of a large library.
 """
 
 from __future__ import annotations
@@ -30,7 +31,57 @@ def task_files(paths: Iterable[str | Path]) -> Iterator[Path]:
             yield path
 
 
-def evaluate_chunk(paths: list[Path]) -> list[TaskResult | list[Problem]]:
+@dataclass(frozen=True)
+class Checked:
+    """What a batch keeps of each file after its result is written: the JUnit test case and
+    the exit code need no more."""
+
+    path: Path
+    name: str  # the task's name; "" for a file that could not be evaluated
+    unmet: tuple[str, ...]  # the messages of the acceptance criteria the task misses
+    problems: tuple[Problem, ...]  # why the file could not be evaluated
+
+
+class Outcome:
+    """One file of a batch: :attr:`checked`, and the task's result (``None`` for a bad file).
+
+    The result is held as a :class:`TaskResult` or as its JSON text (``indent=2``, as in the
+    report), and converted on demand. Between processes it travels as that text: a task's
+    result is some 60 pydantic objects, which pickle about 3× slower than they dump to JSON,
+    and a JSON report only needs the text.
+    """
+
+    __slots__ = ("_json", "_result", "checked")
+
+    def __init__(self, checked: Checked, result: TaskResult | None = None,
+                 json_text: str | None = None):
+        self.checked, self._result, self._json = checked, result, json_text
+
+    @classmethod
+    def of(cls, path: Path, result: TaskResult | list[Problem]) -> Outcome:
+        if isinstance(result, list):
+            return cls(Checked(path, "", (), tuple(result)))
+        unmet = tuple(c.message for c in result.criteria if not c.met)
+        return cls(Checked(path, result.name, unmet, ()), result=result)
+
+    @property
+    def result(self) -> TaskResult | None:
+        if self._result is None and self._json is not None:
+            self._result = TaskResult.model_validate_json(self._json)
+        return self._result
+
+    @property
+    def json_text(self) -> str | None:
+        """The result as it appears in a JSON report (``indent=2``); ``None`` for a bad file."""
+        if self._json is None and self._result is not None:
+            self._json = self._result.model_dump_json(indent=2)
+        return self._json
+
+    def __reduce__(self):
+        return Outcome, (self.checked, None, self.json_text)
+
+
+def evaluate_chunk(paths: list[Path]) -> list[Outcome]:
     """Load several files, then evaluate the valid ones together (one vectorised pass)."""
     outcomes: list[TaskResult | list[Problem]] = []
     loaded, slots = [], []
@@ -43,19 +94,7 @@ def evaluate_chunk(paths: list[Path]) -> list[TaskResult | list[Problem]]:
             outcomes.append(error.problems)
     for slot, result in zip(slots, evaluate_many(loaded), strict=True):
         outcomes[slot] = result.problems if isinstance(result, TaskFileError) else result
-    return outcomes
-
-
-@dataclass(frozen=True)
-class BatchResult:
-    report: Report
-    problems: list[Problem]
-    #: Per file, in order: the result or the file's problems (for JUnit test cases).
-    outcomes: list[tuple[Path, TaskResult | list[Problem]]]
-
-    @property
-    def passed(self) -> bool:
-        return all(result.passed for result in self.report.tasks)
+    return [Outcome.of(path, outcome) for path, outcome in zip(paths, outcomes, strict=True)]
 
 
 def default_jobs() -> int:
@@ -67,17 +106,58 @@ def default_jobs() -> int:
 CHUNK = 128
 
 
-def _outcomes(files: list[Path], jobs: int) -> Iterator[TaskResult | list[Problem]]:
+def iter_outcomes(
+    paths: Iterable[str | Path],
+    *,
+    jobs: int = 1,
+    progress: Callable[[int, int], None] | None = None,
+) -> Iterator[Outcome]:
+    """Evaluate every task file under ``paths``, yielding one :class:`Outcome` per file in
+    order; bad files are outcomes with problems, not errors.
+
+    ``progress(done, total)`` is called after each file when given.
+    """
+    files = list(task_files(paths))
     chunks = [files[i:i + CHUNK] for i in range(0, len(files), CHUNK)]
+    done = 0
+    for outcomes in _chunk_outcomes(chunks, jobs):
+        for outcome in outcomes:
+            done += 1
+            yield outcome
+            if progress is not None:
+                progress(done, len(files))
+
+
+def _chunk_outcomes(chunks: list[list[Path]], jobs: int) -> Iterator[list[Outcome]]:
     if jobs <= 1 or len(chunks) < 2:
-        for chunk in chunks:
-            yield from evaluate_chunk(chunk)
+        yield from map(evaluate_chunk, chunks)
         return
     from concurrent.futures import ProcessPoolExecutor
 
     with ProcessPoolExecutor(max_workers=min(jobs, len(chunks))) as pool:
-        for outcomes in pool.map(evaluate_chunk, chunks):
-            yield from outcomes
+        yield from pool.map(evaluate_chunk, chunks)
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """A whole batch in memory: the report and every file's outcome."""
+
+    report: Report
+    outcomes: list[Outcome]
+
+    @property
+    def passed(self) -> bool:
+        return all(not outcome.checked.unmet for outcome in self.outcomes)
+
+    @property
+    def problems(self) -> list[Problem]:
+        return [p for outcome in self.outcomes for p in outcome.checked.problems]
+
+
+def problem_records(problems: Iterable[Problem]) -> list[ProblemRecord]:
+    """Problems as the report's ``errors`` entries."""
+    return [ProblemRecord(path=p.path, line=p.line, field=p.field, reason=p.reason)
+            for p in problems]
 
 
 def evaluate_paths(
@@ -86,24 +166,9 @@ def evaluate_paths(
     jobs: int = 1,
     progress: Callable[[int, int], None] | None = None,
 ) -> BatchResult:
-    """Evaluate every task file under ``paths``; bad files are reported, not fatal.
-
-    ``progress(done, total)`` is called after each file when given.
-    """
-    files = list(task_files(paths))
-    results, problems, outcomes = [], [], []
-    for done, (path, outcome) in enumerate(
-        zip(files, _outcomes(files, jobs), strict=True), start=1
-    ):
-        outcomes.append((path, outcome))
-        if isinstance(outcome, list):
-            problems.extend(outcome)
-        else:
-            results.append(outcome)
-        if progress is not None:
-            progress(done, len(files))
-    records = [
-        ProblemRecord(path=p.path, line=p.line, field=p.field, reason=p.reason) for p in problems
-    ]
-    report = Report(version=__version__, tasks=results, errors=records)
-    return BatchResult(report, problems, outcomes)
+    """:func:`iter_outcomes`, collected: the :class:`Report` of every task file."""
+    outcomes = list(iter_outcomes(paths, jobs=jobs, progress=progress))
+    results = [o.result for o in outcomes if o.result is not None]
+    problems = [p for o in outcomes for p in o.checked.problems]
+    report = Report(version=__version__, tasks=results, errors=problem_records(problems))
+    return BatchResult(report, outcomes)

@@ -152,33 +152,81 @@ def evaluate(
 
     Exit code 0 when every criterion is met, 1 when one is not, 2 when a file is invalid.
     """
-    from . import report
-    from .batch import default_jobs, evaluate_paths
+    from .batch import default_jobs, iter_outcomes
 
     if trace is not None and (len(paths) != 1 or paths[0].is_dir()):
         raise ErgofatigueError("--trace: give exactly one task file (a task with a motion "
                                "section)")
     plotting = _check_plot(plot, plot_data)
+    checked = []  # what is kept of each file once its result is written
     with _progress() as progress:
-        batch = evaluate_paths(paths, jobs=jobs or default_jobs(), progress=progress)
-    _print_problems(batch.problems)
-    figure = _figure(plotting and bool(batch.report.tasks),
-                     lambda p: p.evaluation_figure(batch.report.tasks))
-    _emit(fmt, batch.report, lambda: report.report_sections(batch.report),
-          lambda: report.evaluation_csv_rows(batch.report), output)
-    _write_plot(figure, plot, plot_data)
+        outcomes = _printing_problems(
+            iter_outcomes(paths, jobs=jobs or default_jobs(), progress=progress), checked)
+        streaming = fmt is Format.json and not plotting
+        if streaming:
+            # Written task by task: a large library's report is never held in memory whole.
+            _stream_json(outcomes, checked, output)
+        else:
+            outcomes = list(outcomes)
+    if not streaming:
+        _emit_evaluation(fmt, outcomes, checked, output, plotting, plot, plot_data)
     if junit is not None:
         from .junit import junit_xml
         from .output import write_atomic
 
-        write_atomic(junit, junit_xml(batch))
-    if batch.problems:
+        write_atomic(junit, junit_xml(checked))
+    if any(c.problems for c in checked):
         raise typer.Exit(EXIT_INPUT)
     if trace is not None:
         from .motion import write_trace
 
         write_trace(paths[0], trace)
-    raise typer.Exit(EXIT_OK if batch.passed else EXIT_CRITERIA)
+    raise typer.Exit(EXIT_CRITERIA if any(c.unmet for c in checked) else EXIT_OK)
+
+
+def _printing_problems(outcomes, checked: list):
+    """The outcomes, each file's problems printed to stderr as it comes and its
+    :class:`~ergofatigue.batch.Checked` appended to ``checked``."""
+    for outcome in outcomes:
+        _print_problems(outcome.checked.problems)
+        checked.append(outcome.checked)
+        yield outcome
+
+
+def _stream_json(outcomes, checked: list, output: Path | None) -> None:
+    from .batch import problem_records
+    from .results import write_report_json
+
+    def write(stream) -> None:
+        texts = (o.json_text for o in outcomes if o.json_text is not None)
+        write_report_json(stream, __version__, texts,
+                          lambda: problem_records(p for c in checked for p in c.problems))
+        stream.write("\n")
+
+    if output is None:
+        write(sys.stdout)
+        sys.stdout.flush()
+    else:
+        from .output import open_atomic
+
+        with open_atomic(output) as stream:
+            write(stream)
+
+
+def _emit_evaluation(fmt: Format, outcomes: list, checked: list, output: Path | None,
+                     plotting: bool, plot: Path | None, plot_data: Path | None) -> None:
+    from . import report
+    from .batch import problem_records
+    from .results import Report
+
+    document = Report(version=__version__,
+                      tasks=[o.result for o in outcomes if o.result is not None],
+                      errors=problem_records(p for c in checked for p in c.problems))
+    figure = _figure(plotting and bool(document.tasks),
+                     lambda p: p.evaluation_figure(document.tasks))
+    _emit(fmt, document, lambda: report.report_sections(document),
+          lambda: report.evaluation_csv_rows(document), output)
+    _write_plot(figure, plot, plot_data)
 
 
 class _progress:
@@ -197,7 +245,9 @@ class _progress:
             from rich.console import Console
             from rich.progress import Progress
 
-            self._bar = Progress(console=Console(stderr=True), transient=True)
+            # stdout stays the report's: a JSON report is written while the bar runs.
+            self._bar = Progress(console=Console(stderr=True), transient=True,
+                                 redirect_stdout=False)
             self._bar.start()
             self._task = self._bar.add_task("evaluating", total=total)
         self._bar.update(self._task, completed=done)

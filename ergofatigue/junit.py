@@ -3,30 +3,28 @@
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Iterable
 
-from .batch import BatchResult
-from .errors import Problem
+from .batch import Checked
 
 
-def junit_xml(batch: BatchResult, suite_name: str = "ergofatigue") -> str:
+def junit_xml(checked: Iterable[Checked], suite_name: str = "ergofatigue") -> str:
     """The batch as a JUnit ``<testsuites>`` document (the schema Jenkins and GitLab read)."""
     cases, failures, errors = [], 0, 0
-    for path, outcome in batch.outcomes:
-        case = ET.Element("testcase", classname=suite_name, file=str(path))
-        if isinstance(outcome, list):
+    for file in checked:
+        case = ET.Element("testcase", classname=suite_name, file=str(file.path))
+        if file.problems:
             errors += 1
-            case.set("name", str(path))
-            detail = "\n".join(str(p) for p in outcome)
-            first: Problem = outcome[0]
-            ET.SubElement(case, "error", message=str(first), type="invalid task file").text = \
-                detail
+            case.set("name", str(file.path))
+            detail = "\n".join(str(p) for p in file.problems)
+            ET.SubElement(case, "error", message=str(file.problems[0]),
+                          type="invalid task file").text = detail
         else:
-            case.set("name", f"{path}: {outcome.name}")
-            unmet = [c for c in outcome.criteria if not c.met]
-            if unmet:
+            case.set("name", f"{file.path}: {file.name}")
+            if file.unmet:
                 failures += 1
-                ET.SubElement(case, "failure", message=unmet[0].message,
-                              type="criterion not met").text = "\n".join(c.message for c in unmet)
+                ET.SubElement(case, "failure", message=file.unmet[0],
+                              type="criterion not met").text = "\n".join(file.unmet)
         cases.append(case)
     root = ET.Element("testsuites", name=suite_name, tests=str(len(cases)),
                       failures=str(failures), errors=str(errors))

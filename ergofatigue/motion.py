@@ -32,6 +32,12 @@ does that for the 5-joint arm of :mod:`ergofatigue.arm`:
 Memory is bounded: the parsed time and mapped angle columns are held once (8 bytes per value);
 everything else streams through chunks of :data:`CHUNK_FRAMES` frames.
 
+Two phases use every core (up to :data:`MAX_WORKERS` threads; numpy releases the GIL inside its
+array loops): the parse of the recording's blocks, and the kinematics and inverse dynamics of
+the chunks. Results are taken in file / chunk order, so the numbers, and the first error
+reported, are those of a plain loop; the capacity of each muscle group, which carries its state
+from chunk to chunk, advances in order on the calling thread.
+
 References
 ----------
 .. [1] Ma L., Chablat D., Bennis F., Zhang W., Guillaume F. A new muscle fatigue and recovery
@@ -50,9 +56,10 @@ References
 
 from __future__ import annotations
 
-import itertools
+import contextlib
 import math
-from collections.abc import Iterator
+import os
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -82,12 +89,66 @@ MAX_STEP_JITTER = 0.01
 #: Frames per chunk of the streaming evaluation: the working set of a chunk (a few MB per
 #: muscle group) stays small while numpy's per-call overhead is amortised.
 CHUNK_FRAMES = 65_536
-#: Bytes read from the recording at a time.
+#: Frames per call of the Newton–Euler kernel within a chunk. On worker threads every numpy
+#: call takes the GIL once: 16 384 frames ran the bench's inverse dynamics in 0.53 s on two
+#: threads against 0.64 s for 8 192 and 0.85 s for 4 096 (serially all within 10 %).
+KERNEL_FRAMES = 16_384
+#: Bytes read from the recording at a time (one block for a parse worker). With two parse
+#: threads on the 2-core reference machine, 0.5–1 MiB blocks parsed fastest (64 KiB: the
+#: per-call overhead of the ~40 numpy calls per block dominates; 2 MiB: the temporaries
+#: outgrow the caches).
 READ_BYTES = 1 << 20
+#: Most threads for the parse and the per-chunk inverse dynamics (fewer when fewer CPUs are
+#: available to the process). Each keeps up to two blocks or chunks in flight (a few MB each),
+#: and past a few threads the in-order work of the calling thread (the capacity scans) limits
+#: the gain. The reference machine has 2 CPUs.
+MAX_WORKERS = 4
 #: A recording may hold at most this many frames (about 139 h at 100 Hz; 8 bytes per value).
 MAX_FRAMES = 50_000_000
 #: The header of an OpenSim file may have at most this many lines before ``endheader``.
 MAX_HEADER_LINES = 10_000
+
+
+# --------------------------------------------------------------------------------------------
+# Worker threads.
+# --------------------------------------------------------------------------------------------
+def _workers() -> int:
+    """Threads to use: the CPUs this process may run on, at most :data:`MAX_WORKERS`."""
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on every platform
+        cpus = os.cpu_count() or 1
+    return max(1, min(MAX_WORKERS, cpus))
+
+
+def _ordered(function: Callable, items: Iterable) -> Iterator:
+    """``function(item)`` for each item, yielded in the order of ``items``, computed ahead on
+    worker threads (at most two per thread in flight: memory stays bounded).
+
+    ``function`` must not touch shared mutable state. ``items`` is iterated on the calling
+    thread. An exception is raised where its item's result is due, so the first failure in
+    order is the one reported, as by a plain loop; the items after it are dropped. Close the
+    iterator (``contextlib.closing``) so that an early exit cancels what is pending.
+    """
+    workers = _workers()
+    if workers == 1:
+        yield from map(function, items)
+        return
+    from collections import deque
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(workers, thread_name_prefix="ergofatigue-motion") as pool:
+        pending: deque = deque()
+        try:
+            for item in items:
+                pending.append(pool.submit(function, item))
+                if len(pending) > 2 * workers:
+                    yield pending.popleft().result()
+            while pending:
+                yield pending.popleft().result()
+        finally:
+            for future in pending:
+                future.cancel()
 
 
 # --------------------------------------------------------------------------------------------
@@ -245,14 +306,11 @@ def read_recording(path: str | Path, spec: Motion, *, loads_columns: tuple[str, 
                                f"motion.load_columns); the file has: {_names(layout)}")
         index = [layout.names.index(name) for name in wanted]
         blocks = list(_data_blocks(stream, layout, str(path), index))
-    # One contiguous array per column, the blocks freed as they are copied: the recording is
-    # in memory at most twice, briefly.
-    values = []
-    for k in range(len(index)):
-        values.append(np.concatenate([block[:, k] for block in blocks]) if blocks
-                      else np.empty(0))
-        if k == len(index) - 1:
-            blocks.clear()
+    # One contiguous row per column (the blocks are already by column: plain copies), the
+    # blocks freed once copied: the recording is in memory at most twice, briefly.
+    table = np.concatenate(blocks, axis=1) if blocks else np.empty((len(index), 0))
+    blocks.clear()
+    values = list(table)
     frames = values[0].size
     if layout.rows is not None and layout.rows != frames:
         raise _problem(path, layout.rows_line, "nRows", f"the header says {layout.rows} rows "
@@ -326,16 +384,17 @@ def _check_time(time_s: np.ndarray, path: str, first_line: int, column: str) -> 
         raise _problem(path, first_line, "", f"the recording has {time_s.size} frame(s); it "
                        "needs at least two")
     step = np.diff(time_s)
-    bad = np.flatnonzero(step <= 0)
-    if bad.size:
-        i = int(bad[0]) + 1
+    # Reductions first (no temporaries), the search for the first bad step only on failure.
+    if step.min() <= 0:
+        i = int(np.argmax(step <= 0)) + 1
         verb = "repeats" if step[i - 1] == 0 else "decreases"
         raise _problem(path, first_line + i, column, f"time {verb}: {time_s[i]:.9g} s after "
                        f"{time_s[i - 1]:.9g} s; time stamps must increase")
     median = float(np.median(step))
-    bad = np.flatnonzero(np.abs(step - median) > MAX_STEP_JITTER * median)
-    if bad.size:
-        i = int(bad[0]) + 1
+    tolerance = MAX_STEP_JITTER * median
+    # Rounded subtraction is monotonic, so max(step) − median is the largest step − median.
+    if step.max() - median > tolerance or median - step.min() > tolerance:
+        i = int(np.argmax(np.abs(step - median) > tolerance)) + 1
         raise _problem(path, first_line + i, column, f"time step of {step[i - 1]:.6g} s (from "
                        f"{time_s[i - 1]:.9g} s) differs from the median step {median:.6g} s by "
                        f"more than {MAX_STEP_JITTER:.0%}: the recording has a gap or jitter; "
@@ -346,23 +405,51 @@ def _check_time(time_s: np.ndarray, path: str, first_line: int, column: str) -> 
 def _check_range(angle_deg: np.ndarray, joint: str, column: str, path: str,
                  first_line: int) -> None:
     low, high = JOINT_LIMITS_DEG[joint]
-    bad = np.flatnonzero((angle_deg < low) | (angle_deg > high))
-    if bad.size:
-        i = int(bad[0])
+    if angle_deg.min() < low or angle_deg.max() > high:  # reductions first (no temporaries)
+        i = int(np.argmax((angle_deg < low) | (angle_deg > high)))
         raise _problem(path, first_line + i, column, f"{joint} = {angle_deg[i]:.6g}° is outside "
                        f"the joint's range of motion, {low:g}° to {high:g}° (check the column "
                        "mapping, motion.negate and the angle unit)")
 
 
 def _data_blocks(stream, layout: _Layout, path: str, index: list[int]) -> Iterator[np.ndarray]:
-    """The wanted columns of the data rows, block by block (READ_BYTES at a time)."""
+    """The wanted columns of the data rows, block by block (READ_BYTES at a time), each as a
+    (columns, rows) array. Blocks are parsed on worker threads (:func:`_ordered`), in order."""
     ncols = len(layout.names)
-    line, carry, rows = layout.first_line, b"", 0
+    every = index == list(range(ncols))
+
+    def by_column(values: np.ndarray) -> np.ndarray:
+        # The caller's final columns are then plain copies of contiguous rows.
+        return np.ascontiguousarray((values if every else values[:, index]).T)
+
+    def parse(block: bytes) -> tuple[bytes, np.ndarray | None]:
+        """On a worker: the vectorised parser, or None for the per-line one."""
+        block = _line_ends(block, layout)
+        values = _parse_fast(block, ncols, layout)
+        return block, None if values is None else by_column(values)
+
+    line = layout.first_line
+    with contextlib.closing(_ordered(parse, _raw_blocks(stream))) as parsed:
+        for block, values in parsed:
+            if values is None:
+                # Here, in order: the per-line parser is plain Python (threads would not run
+                # it faster), and only here is the block's first line number known.
+                values = by_column(_parse_lines(block, ncols, layout, path, line))
+            if line - layout.first_line + values.shape[1] > MAX_FRAMES:
+                raise _problem(path, line, "", f"the recording has more than {MAX_FRAMES} "
+                               "frames")
+            line += values.shape[1]  # the parsers make one row of every line of the block
+            yield values
+
+
+def _raw_blocks(stream) -> Iterator[bytes]:
+    """Blocks of complete data lines, READ_BYTES at a time."""
+    carry = b""
     while True:
         chunk = stream.read(READ_BYTES)
         last = not chunk
         data = carry + chunk
-        content = len(data.rstrip(b" \t\r\n"))  # blank lines at the end are no data
+        content = _content_end(data)  # blank lines at the end are no data
         if last:
             if not content:
                 return
@@ -376,14 +463,19 @@ def _data_blocks(stream, layout: _Layout, path: str, index: list[int]) -> Iterat
                 carry = data
                 continue
         block, carry = data[:cut], data[cut:]
-        values = _parse_block(block, ncols, layout, path, line)
-        rows += values.shape[0]
-        if rows > MAX_FRAMES:
-            raise _problem(path, line, "", f"the recording has more than {MAX_FRAMES} frames")
-        line += values.shape[0]
-        yield values[:, index]
+        yield block
         if last:
             return
+
+
+def _content_end(data: bytes) -> int:
+    """Length of ``data`` without its trailing blanks (spaces, tabs, line ends), without
+    copying it: the tail is looked at first, the whole only when it is all blank."""
+    tail = data[-256:]
+    kept = len(tail.rstrip(b" \t\r\n"))
+    if kept or len(tail) == len(data):
+        return len(data) - len(tail) + kept
+    return len(data.rstrip(b" \t\r\n"))
 
 
 # ---------------------------------------------------------------------- the vectorised parser
@@ -538,15 +630,25 @@ def _values_fast(b: np.ndarray, ncols: int, starts, ends, dots, minus) -> np.nda
 def _parse_block(block: bytes, ncols: int, layout: _Layout, path: str,
                  first_line: int) -> np.ndarray:
     """Rows of ``ncols`` numbers from a block of complete lines (ending in a newline)."""
+    block = _line_ends(block, layout)
+    values = _parse_fast(block, ncols, layout)
+    return values if values is not None else _parse_lines(block, ncols, layout, path,
+                                                          first_line)
+
+
+def _line_ends(block: bytes, layout: _Layout) -> bytes:
+    """The block with Windows line ends made plain (CSV; a stray \\r stays an error)."""
     if not layout.whitespace and b"\r" in block:
-        block = block.replace(b"\r\n", b"\n")  # Windows line ends; a stray \r stays an error
+        return block.replace(b"\r\n", b"\n")
+    return block
+
+
+def _parse_fast(block: bytes, ncols: int, layout: _Layout) -> np.ndarray | None:
+    """The vectorised parser alone: the (rows, ncols) numbers, or None when the block needs
+    the per-line parser (which also names a bad cell)."""
     b = np.frombuffer(block, dtype=np.uint8)
     tokens = _tokens_fast(b, ncols, layout.whitespace)
-    if tokens is not None:
-        values = _values_fast(b, ncols, *tokens)
-        if values is not None:
-            return values
-    return _parse_lines(block, ncols, layout, path, first_line)
+    return None if tokens is None else _values_fast(b, ncols, *tokens)
 
 
 def _parse_lines(block: bytes, ncols: int, layout: _Layout, path: str,
@@ -703,12 +805,13 @@ def differentiate(signal, step_s: float, window_s: float = SMOOTHING_WINDOW_S,
 # --------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class HandLoads:
-    """Loads at the tool point in the form :func:`ergofatigue.arm.inverse_dynamics` takes."""
+    """Loads at the tool point in the form :func:`ergofatigue.arm.inverse_dynamics_rows` takes
+    (per-frame vectors as one row per component)."""
 
-    held_mass_kg: float = 0.0
+    held_mass_kg: Any = 0.0  # float, or (n,) per frame
     axial_n: Any = 0.0  # float, or (n,) per frame
-    base_n: Any = field(default_factory=lambda: np.zeros(3))  # (3,) or (n, 3)
-    moment_nm: Any = None  # (3,) or None
+    base_n: Any = field(default_factory=lambda: np.zeros(3))  # (3,) or (3, n)
+    moment_nm: Any = None  # (3,), (3, n) or None
 
     @classmethod
     def of(cls, loads) -> HandLoads:
@@ -735,16 +838,26 @@ class _LoadPlan:
         self.schedule = None
         self.columns = None
         if spec.load_schedule is not None:
-            self.schedule = (np.array([s.from_s for s in spec.load_schedule]),
-                             [HandLoads.of(s) for s in spec.load_schedule])
+            # One entry per segment, as arrays to index by frame; the extra last entry (index
+            # -1) holds nothing: the frames before the first segment.
+            table = [*(HandLoads.of(s) for s in spec.load_schedule), HandLoads()]
+            moments = [h.moment_nm for h in table]
+            self.schedule = (
+                np.array([s.from_s for s in spec.load_schedule]),
+                np.array([h.held_mass_kg for h in table]),
+                np.array([float(h.axial_n) for h in table]),
+                np.array([h.base_n for h in table]).T,  # (3, segments + 1)
+                None if all(m is None for m in moments) else
+                np.array([np.zeros(3) if m is None else m for m in moments]).T,
+            )
         if spec.load_columns is not None:
             c = spec.load_columns
             self.columns = {
                 "held": recording.columns.get(c.held_mass_kg) if c.held_mass_kg else None,
                 "axial": (recording.columns.get(c.force_along_forearm_n)
                           if c.force_along_forearm_n else None),
-                "base": (np.column_stack([recording.columns[n] for n in c.force_on_hand_base_n])
-                         if c.force_on_hand_base_n else None),
+                "base": (np.stack([recording.columns[n] for n in c.force_on_hand_base_n])
+                         if c.force_on_hand_base_n else None),  # (3, N)
             }
             held = self.columns["held"]
             if held is not None and (held < 0).any():
@@ -754,35 +867,15 @@ class _LoadPlan:
 
     def pieces(self, time_s: np.ndarray, start: int, stop: int):
         """(frames of the chunk, HandLoads of those frames, per-frame extra held mass or None)
-        covering frames [start, stop). A schedule gives one piece per distinct held mass (the
-        forces vary per frame within it), so inverse dynamics runs on few, large blocks."""
+        covering frames [start, stop). A schedule gives the whole chunk at once, every load
+        per frame (the held mass too): inverse dynamics then runs on large blocks, which
+        matters on worker threads (each numpy call is a pass at the GIL)."""
         n = stop - start
         if self.schedule is not None:
-            starts, loads = self.schedule
-            # Frames before the first segment hold nothing: index -1 picks the extra entry.
-            table = [*loads, HandLoads()]
+            starts, held, axial, base, moment = self.schedule
             index = np.searchsorted(starts, time_s[start:stop], side="right") - 1
-            cuts = [0, *(np.flatnonzero(np.diff(index)) + 1).tolist(), n]
-            runs = [(a, b, table[int(index[a])]) for a, b in itertools.pairwise(cuts)]
-            # Consecutive segments that hold the same mass go to inverse dynamics together (a
-            # slice of the chunk, no copy), their forces per frame.
-            while runs:
-                group = [runs.pop(0)]
-                while runs and runs[0][2].held_mass_kg == group[0][2].held_mass_kg:
-                    group.append(runs.pop(0))
-                frames = slice(group[0][0], group[-1][1])
-                if len(group) == 1:
-                    yield frames, group[0][2], None
-                    continue
-                lengths = [b - a for a, b, _ in group]
-                moments = [h.moment_nm for _, _, h in group]
-                yield frames, HandLoads(
-                    group[0][2].held_mass_kg,
-                    np.repeat([float(h.axial_n) for _, _, h in group], lengths),
-                    np.repeat([h.base_n for _, _, h in group], lengths, axis=0),
-                    None if all(m is None for m in moments) else np.repeat(
-                        [np.zeros(3) if m is None else m for m in moments], lengths, axis=0),
-                ), None
+            yield slice(0, n), HandLoads(held[index], axial[index], base[:, index],
+                                         None if moment is None else moment[:, index]), None
             return
         if self.columns is None:
             yield slice(0, n), self.constant, None
@@ -792,7 +885,7 @@ class _LoadPlan:
         if self.columns["axial"] is not None:
             axial = axial + self.columns["axial"][start:stop]
         if self.columns["base"] is not None:
-            base = base + self.columns["base"][start:stop]
+            base = base[:, None] + self.columns["base"][:, start:stop]
         held = self.columns["held"]
         yield (slice(0, n), HandLoads(c.held_mass_kg, axial, base, c.moment_nm),
                None if held is None else held[start:stop])
@@ -809,23 +902,25 @@ def _massless(segments):
 
 
 def _torques_nm(q, qd, qdd, plan: _LoadPlan, time_s, start, stop, segments, tool_m):
-    """Anatomical joint torques [N·m] of frames [start, stop), shape (n, 5)."""
+    """Anatomical joint torques [N·m] of frames [start, stop), shape (5, n): one row per joint,
+    as q, qd and qdd (DH angles [rad] and their derivatives, (5, n))."""
     from . import arm
 
-    out = np.empty((stop - start, 5))
+    out = np.empty((5, stop - start))
     for frames, loads, held in plan.pieces(time_s, start, stop):
-        tau = arm.inverse_dynamics(
-            q[frames], qd[frames], qdd[frames], segments, tool_distance_m=tool_m,
+        tau = arm.inverse_dynamics_rows(
+            q[:, frames], qd[:, frames], qdd[:, frames], segments, tool_distance_m=tool_m,
             held_mass_kg=loads.held_mass_kg, force_on_hand_base_n=loads.base_n,
-            moment_on_hand_base_nm=loads.moment_nm, force_along_forearm_n=loads.axial_n)
+            moment_on_hand_base_nm=loads.moment_nm, force_along_forearm_n=loads.axial_n,
+            chunk_size=KERNEL_FRAMES, out=out[:, frames])
         if held is not None:
             # Inverse dynamics is linear in the inertial parameters: a held mass m adds m times
             # the torques of 1 kg at the tool point on a massless arm (weight and inertia).
-            unit = arm.inverse_dynamics(q[frames], qd[frames], qdd[frames], _massless(segments),
-                                        tool_distance_m=tool_m, held_mass_kg=1.0)
-            tau += held[frames, None] * unit
-        out[frames] = tau
-    out *= ANATOMICAL_SIGN
+            unit = arm.inverse_dynamics_rows(q[:, frames], qd[:, frames], qdd[:, frames],
+                                             _massless(segments), tool_distance_m=tool_m,
+                                             held_mass_kg=1.0, chunk_size=KERNEL_FRAMES)
+            tau += held[None, frames] * unit
+    out *= np.array(ANATOMICAL_SIGN)[:, None]
     return out
 
 
@@ -1136,56 +1231,64 @@ def evaluate_recording(task: Task, path: str = "<task>", *, trace=None) -> Recor
         trace.start([g.action for g in groups], percentile)
     last_strength: dict[str, np.ndarray] = {}
     surfaces = any(g.surface is not None for g in groups)
-    for start in range(0, frames, CHUNK_FRAMES):
-        stop = min(start + CHUNK_FRAMES, frames)
+    chunk_frames = CHUNK_FRAMES
+
+    def torques(start: int):
+        """Frames [start, start + chunk_frames): their anatomical torques (5, n), rests set to
+        0, and their postures [deg] (n, 5) when a strength surface needs them. Reads shared
+        arrays only, so chunks run on worker threads (:func:`_ordered`)."""
+        stop = min(start + chunk_frames, frames)
         n = stop - start
-        t, dt = time_s[start:stop], dt_all[start:stop]
-        q, qd, qdd = np.zeros((n, 5)), np.zeros((n, 5)), np.zeros((n, 5))
+        q, qd, qdd = np.zeros((3, 5, n))  # one row per joint: what the kernel works on
         angles = np.zeros((n, 5)) if surfaces else None
         for j, angle in mapped.items():
             k = JOINTS.index(j)
-            np.multiply(angle[start:stop], to_dh[j], out=q[:, k])
+            np.multiply(angle[start:stop], to_dh[j], out=q[k])
             if angles is not None:
                 angles[:, k] = angle[start:stop]
             velocity, acceleration = diff.chunk(angle, start, stop, edges[j])
-            np.multiply(velocity, to_dh[j], out=qd[:, k])
-            np.multiply(acceleration, to_dh[j], out=qdd[:, k])
-        tau = _torques_nm(q, qd, qdd, plan, time_s, start, stop, segments, tool_m)
-        rows = np.ascontiguousarray(tau.T)  # (5, n): contiguous per joint
+            np.multiply(velocity, to_dh[j], out=qd[k])
+            np.multiply(acceleration, to_dh[j], out=qdd[k])
+        rows = _torques_nm(q, qd, qdd, plan, time_s, start, stop, segments, tool_m)
         rows[np.abs(rows) <= spec.rest_below_nm] = 0.0
-        for side, pick in enumerate((np.argmax(rows, axis=1), np.argmin(rows, axis=1))):
-            best = rows[np.arange(5), pick] * (1.0 - 2.0 * side)
-            better = best > peaks[side]
-            peaks[side] = np.where(better, best, peaks[side])
-            peak_times[side] = np.where(better, t[pick], peak_times[side])
-        capacities = {}
-        for g in groups:
-            load = rows[g.column] * g.sign
-            np.maximum(load, 0.0, out=load)
-            strength = g.strength_nm(angles, path, t)
-            last_strength[g.action] = strength[:, -1]
-            k = int(np.argmax(load))
-            if load[k] > g.peak_nm:
-                g.peak_nm, g.peak_time_s, g.peak_frame = float(load[k]), float(t[k]), start + k
-            # Plain sums, not BLAS dot products: those cost ~100x more on a busy machine
-            # (OpenBLAS threads spin while waiting for a core).
-            g.load_integral += float(np.sum(load * dt))
-            g.under_load_s += float(np.sum(dt, where=load > 0))
-            initial = g.fraction.copy()
-            if by_runs and g.surface is None:
-                _advance_runs(g, strength, t, dt, load, params)
-                after = None
-            else:
-                after = _advance_frames(g, strength, t, dt, load, params)
+        return start, stop, rows, angles
+
+    with contextlib.closing(_ordered(torques, range(0, frames, chunk_frames))) as computed:
+        for start, stop, rows, angles in computed:
+            t, dt = time_s[start:stop], dt_all[start:stop]
+            for side, pick in enumerate((np.argmax(rows, axis=1), np.argmin(rows, axis=1))):
+                best = rows[np.arange(5), pick] * (1.0 - 2.0 * side)
+                better = best > peaks[side]
+                peaks[side] = np.where(better, best, peaks[side])
+                peak_times[side] = np.where(better, t[pick], peak_times[side])
+            capacities = {}
+            for g in groups:
+                load = rows[g.column] * g.sign
+                np.maximum(load, 0.0, out=load)
+                strength = g.strength_nm(angles, path, t)
+                last_strength[g.action] = strength[:, -1]
+                k = int(np.argmax(load))
+                if load[k] > g.peak_nm:
+                    g.peak_nm, g.peak_time_s, g.peak_frame = float(load[k]), float(t[k]), start + k
+                # Plain sums, not BLAS dot products: those cost ~100x more on a busy machine
+                # (OpenBLAS threads spin while waiting for a core).
+                g.load_integral += float(np.sum(load * dt))
+                g.under_load_s += float(np.sum(dt, where=load > 0))
+                initial = g.fraction.copy()
+                if by_runs and g.surface is None:
+                    _advance_runs(g, strength, t, dt, load, params)
+                    after = None
+                else:
+                    after = _advance_frames(g, strength, t, dt, load, params)
+                if trace is not None:
+                    if after is None:
+                        after = fatigue.capacity_history_nm(dt, load[None, :] / strength, 1.0,
+                                                            initial_nm=initial, **params.kwargs())
+                    before = np.concatenate((initial[:, None], after[:, :-1]), axis=1)
+                    capacities[g.action] = before * strength
             if trace is not None:
-                if after is None:
-                    after = fatigue.capacity_history_nm(dt, load[None, :] / strength, 1.0,
-                                                        initial_nm=initial, **params.kwargs())
-                before = np.concatenate((initial[:, None], after[:, :-1]), axis=1)
-                capacities[g.action] = before * strength
-        if trace is not None:
-            rows[rows == 0.0] = 0.0  # no "-0" in the trace
-            trace.write(t, rows.T, capacities)
+                rows[rows == 0.0] = 0.0  # no "-0" in the trace
+                trace.write(t, rows.T, capacities)
     return _evaluation(task, path, recording, diff, groups, z, percentile, peaks, peak_times,
                        last_strength)
 

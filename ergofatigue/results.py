@@ -7,6 +7,7 @@ the JSON never holds NaN or Infinity tokens.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable
 
 from pydantic import BaseModel, ConfigDict
 
@@ -180,6 +181,32 @@ class Report(_Result):
     version: str
     tasks: list[TaskResult]
     errors: list[ProblemRecord] = []
+
+
+#: Where the task list sits in the JSON of a report without tasks.
+_NO_TASKS = '"tasks": []'
+
+
+def write_report_json(stream, version: str, task_texts: Iterable[str],
+                      errors: Callable[[], list[ProblemRecord]]) -> None:
+    """Write ``Report(...).model_dump_json(indent=2)`` to ``stream`` one task at a time.
+
+    ``task_texts`` are the tasks' ``model_dump_json(indent=2)``; ``errors()`` is called after
+    the last task. A report of a large library is then never held in memory whole. The frame
+    around the tasks is pydantic's own output for an empty report, so the bytes are the same
+    as :meth:`Report.model_dump_json` (tests/test_batch.py compares them).
+    """
+    head, _ = Report(version=version, tasks=[]).model_dump_json(indent=2).split(_NO_TASKS)
+    stream.write(head + '"tasks": [')
+    separator = "\n"
+    for text in task_texts:
+        stream.write(separator + "    " + text.replace("\n", "\n    "))
+        separator = ",\n"
+    if separator != "\n":  # at least one task: the list's closing bracket on its own line
+        stream.write("\n  ")
+    _, tail = Report(version=version, tasks=[], errors=errors()).model_dump_json(
+        indent=2).split(_NO_TASKS)
+    stream.write("]" + tail)
 
 
 # --------------------------------------------------------------------------- model comparison

@@ -115,3 +115,107 @@ def test_batch_formats_cover_every_task(cli, fmt):
     assert out.returncode in (0, 1), out.stderr
     text = out.stdout.decode()
     assert "drilling-2.5kg" in text and "drilling-3.5kg" in text
+
+
+def _report_text(report: Report) -> str:
+    import io
+
+    from ergofatigue.results import write_report_json
+
+    stream = io.StringIO()
+    write_report_json(stream, report.version, (t.model_dump_json(indent=2) for t in report.tasks),
+                      lambda: report.errors)
+    return stream.getvalue()
+
+
+@pytest.mark.parametrize("names", [[], ["2.yaml"], ["1.yaml"], ["1.yaml", "2.yaml", "3.yaml"]])
+def test_the_streamed_json_report_is_pydantics_dump(tmp_path, names):
+    """`evaluate --format json` writes the report task by task; the bytes must be exactly those
+    of Report.model_dump_json(indent=2), with and without tasks and errors."""
+    from ergofatigue.batch import evaluate_paths
+
+    files = {"1.yaml": PASSING, "2.yaml": INVALID, "3.yaml": FAILING}
+    folder = _folder(tmp_path, **{name: files[name] for name in names})
+    report = evaluate_paths([folder]).report
+    assert len(report.tasks) + len(report.errors) == len(names)
+    assert _report_text(report) == report.model_dump_json(indent=2)
+
+
+def test_several_processes_give_the_outcomes_of_one(tmp_path, monkeypatch):
+    """--jobs N splits the files into chunks evaluated in worker processes; small chunks force
+    several of them here, and the results (sent back as JSON text) must equal one process's."""
+    from ergofatigue import batch
+
+    for i in range(7):
+        _folder(tmp_path, **{f"t{i}.yaml": PASSING.replace("3.5 kg half-drill", f"variant {i}")})
+    _folder(tmp_path, **{"t7.yaml": INVALID, "t8.yaml": FAILING})
+    monkeypatch.setattr(batch, "CHUNK", 2)
+    one = list(batch.iter_outcomes([tmp_path], jobs=1))
+    two = list(batch.iter_outcomes([tmp_path], jobs=2))
+    assert [o.checked for o in one] == [o.checked for o in two]
+    assert [o.json_text for o in one] == [o.json_text for o in two]
+    assert [o.result for o in one] == [o.result for o in two]
+    assert sum(bool(o.checked.problems) for o in two) == 1
+    assert sum(bool(o.checked.unmet) for o in two) == 1
+
+
+def _run_with_stderr_on_a_terminal(args, env):
+    """Run the console script with stderr on a pseudo-terminal (as in an interactive shell)
+    and stdout on a pipe; return (exit code, stdout bytes, what the terminal received)."""
+    import os
+    import pty
+    import subprocess
+
+    from tests.conftest import console_script
+
+    leader, follower = pty.openpty()
+    process = subprocess.Popen([console_script(), *map(str, args)], stdout=subprocess.PIPE,
+                               stderr=follower, env=env)
+    os.close(follower)
+    # stdout is drained meanwhile: a full pipe would block the child (and this loop) forever.
+    from concurrent.futures import ThreadPoolExecutor
+
+    drained = ThreadPoolExecutor(1).submit(process.stdout.read)
+    received = b""
+    while True:
+        try:
+            data = os.read(leader, 65536)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not data:
+            break
+        received += data
+    stdout = drained.result(timeout=120)
+    process.wait(timeout=120)
+    process.stdout.close()
+    os.close(leader)
+    return process.returncode, stdout, received
+
+
+@pytest.mark.parametrize("ci", [False, True])
+def test_progress_bar_only_on_a_terminal_outside_ci(tmp_path, ci):
+    """A long batch shows a progress bar on stderr when it is a terminal; never in CI (CI set)
+    or when stderr is a pipe; the JSON report on stdout is unaffected either way."""
+    import os
+
+    from ergofatigue.cli import _progress
+
+    for i in range(_progress.MIN_FILES + 2):
+        _folder(tmp_path, **{f"t{i:02d}.yaml": PASSING})
+    env = {k: v for k, v in os.environ.items() if k != "CI"}
+    if ci:
+        env["CI"] = "true"
+    code, stdout, terminal = _run_with_stderr_on_a_terminal(
+        ["evaluate", tmp_path, "--format", "json", "--jobs", "1"], env)
+    assert code == 0
+    assert len(json.loads(stdout)["tasks"]) == _progress.MIN_FILES + 2
+    assert (b"evaluating" in terminal) is not ci
+
+
+def test_no_progress_bar_when_stderr_is_a_pipe(cli, tmp_path):
+    from ergofatigue.cli import _progress
+
+    for i in range(_progress.MIN_FILES + 2):
+        _folder(tmp_path, **{f"t{i:02d}.yaml": PASSING})
+    out = cli("evaluate", tmp_path, "--format", "json")
+    assert out.returncode == 0 and out.stderr == b""
