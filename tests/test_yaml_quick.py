@@ -1,0 +1,107 @@
+"""The quick YAML builder (task._quick_load) must build exactly what the careful loader builds.
+
+parse_yaml reads plain task files straight from libyaml's events and leaves everything else
+(anchors, tags, merge keys, odd number spellings, errors) to the loaders. Here both read the
+same texts: the quick builder either declines (``_NotPlain``) or gives the same data and the
+same line for every key and list item; it never accepts a text the loaders refuse.
+"""
+
+from __future__ import annotations
+
+import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ergofatigue import task as T
+from ergofatigue.errors import TaskFileError
+from tests.conftest import ROOT, TASKS
+
+pytestmark = pytest.mark.skipif(T._FastLoader is None, reason="PyYAML built without libyaml")
+
+
+def _lines_by_path(data, key_lines, prefix=()) -> dict:
+    """Every key and item path with its line: comparable across two loads (ids differ)."""
+    out = {}
+    if isinstance(data, dict | list):
+        lines = key_lines.get(id(data), {})
+        for key, value in (data.items() if isinstance(data, dict) else enumerate(data)):
+            out[(*prefix, repr(key))] = lines.get(key)
+            out.update(_lines_by_path(value, key_lines, (*prefix, repr(key))))
+    return out
+
+
+def _same_as_the_loader(text: str) -> bool:
+    """Assert agreement; return whether the quick builder took the text."""
+    try:
+        careful = T._load(T._Loader, text, "t.yaml")
+    except TaskFileError:
+        careful = None
+    try:
+        quick = T._quick_load(text)
+    except T._NotPlain:
+        return False
+    assert careful is not None, "the quick builder accepted a text the loader refuses"
+    assert quick[0] == careful[0]
+    assert repr(quick[0]) == repr(careful[0])  # same types too (1 vs 1.0 vs True)
+    assert _lines_by_path(*quick) == _lines_by_path(*careful)
+    return True
+
+
+CORPUS = sorted(TASKS.rglob("*.yaml")) + sorted((ROOT / "tests" / "bad_inputs").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.name)
+def test_the_corpus_loads_the_same(path):
+    text = path.read_text(encoding="utf-8", errors="replace")
+    taken = _same_as_the_loader(text)
+    if path.is_relative_to(TASKS):
+        assert taken, "a shipped task file should take the quick path"
+
+
+SPELLINGS = ["1", "-2", "+3", "0", "007", "0x1F", "0o17", "1_000", "1:30", "2.5", "-0.0", ".5",
+             "1e6", "1.5E-3", "1_0.5", ".inf", "-.Inf", ".nan", "yes", "No", "on", "true",
+             "False", "~", "null", "", "2024-01-01", "abc", "x y", "'quoted'", '"1"', "!!str 5",
+             "!!int 7", "&a 1", "*a", "<<", "=", "[]", "{}", "- 1", "12345678901234567890"]
+scalars = st.sampled_from(SPELLINGS) | st.text(
+    alphabet=st.characters(codec="utf-8", exclude_categories=("Cs",)), max_size=6)
+keys = st.sampled_from(["a", "b", "c", "1", "<<", "x y", "a", "'a'", "? a"])
+
+
+@st.composite
+def documents(draw, depth=0):
+    """Block and flow YAML texts of random shape (often invalid, sometimes odd)."""
+    indent = "  " * depth
+    kind = draw(st.sampled_from(["map", "seq", "flow", "scalar"] if depth < 3 else ["scalar"]))
+    if kind == "scalar":
+        return " " + draw(scalars)
+    if kind == "flow":
+        items = draw(st.lists(scalars, max_size=3))
+        return " [" + ", ".join(items) + "]" if draw(st.booleans()) else \
+            " {" + ", ".join(f"{draw(keys)}: {v}" for v in items) + "}"
+    lines = []
+    for _ in range(draw(st.integers(1, 3))):
+        child = draw(documents(depth + 1))
+        lead = f"{draw(keys)}:" if kind == "map" else "-"
+        lines.append(f"{indent}{lead}{child}" if not child.startswith("\n") or kind == "map"
+                     else f"{indent}-{child}")
+    return "\n" + "\n".join(lines)
+
+
+@settings(max_examples=1500, deadline=None)
+@given(documents())
+def test_random_documents_load_the_same(text):
+    _same_as_the_loader(text.lstrip("\n") + "\n")
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.recursive(st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False)
+                    | st.text(max_size=8),
+                    lambda inner: st.lists(inner, max_size=4)
+                    | st.dictionaries(st.text(max_size=5), inner, max_size=4), max_leaves=30),
+       st.booleans())
+def test_dumped_documents_take_the_quick_path(data, flow):
+    """What PyYAML writes (as editors and scripts do) is plain: the quick builder takes it
+    (unless it spells a value the quick builder leaves to the loaders) and agrees."""
+    text = yaml.safe_dump({"root": data}, default_flow_style=flow, allow_unicode=True)
+    _same_as_the_loader(text)
