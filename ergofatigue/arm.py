@@ -54,6 +54,7 @@ References
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -149,6 +150,16 @@ def default_tool_distance_m(segments: ArmSegments) -> float:
         ``segments.forearm.length_m + TOOL_OFFSET_BEYOND_FOREARM_M`` (0.2682 m for H = 1.70 m).
     """
     return segments.forearm.length_m + TOOL_OFFSET_BEYOND_FOREARM_M
+
+
+def _per_frame_count(value, name: str) -> int | None:
+    """``None`` for a scalar, the length of a 1-D array; ValueError otherwise."""
+    ndim = np.ndim(value)
+    if ndim == 0:
+        return None
+    if ndim != 1:
+        raise ValueError(f"{name}: expected a scalar or shape (N,), got {np.shape(value)}")
+    return len(value)
 
 
 def _as_rows(values, name: str, width: int) -> np.ndarray:
@@ -370,32 +381,41 @@ def _rnea_block(q, qd, qdd, bodies, minus_gravity, force_env, moment_env, force_
     return tau1, tau2, tau3, tau4, tau5
 
 
-def _body_parameters(segments: ArmSegments, tool_distance_m: float,
-                     held_mass_kg: float | np.ndarray):
-    """Mass, first moment and inertia about the link origin of links 3 and 5 ([2], Eq. 9);
-    those of link 5 are arrays when the held mass is given per frame."""
-    upper, fore = segments.upper_arm, segments.forearm
+def _body_parameters(segments, tool_distance_m, held_mass_kg):
+    """Mass, first moment and inertia about the link origin of links 3 and 5 ([2], Eq. 9).
+
+    Scalars for one arm; arrays of one value per frame for a sequence of arms (the kernel is
+    elementwise, so different workers and loads are evaluated in one pass).
+    """
+    if isinstance(segments, ArmSegments):
+        def value(of):
+            return of(segments)
+    else:
+        def value(of):
+            return np.array([of(arm) for arm in segments])
+    upper_mass, upper_length = value(lambda a: a.upper_arm.mass_kg), value(
+        lambda a: a.upper_arm.length_m)
+    fore_mass = value(lambda a: a.forearm.mass_kg)
     # Link 3's origin is the elbow and z3 points to the shoulder, which is at (0, 0, h_u):
     # the upper arm's centre of mass is at z = h_u - (its distance from the shoulder).
-    z_u = upper.length_m - upper.com_from_proximal_m
-    inertia_u = upper.inertia_kgm2
+    z_u = upper_length - value(lambda a: a.upper_arm.com_from_proximal_m)
     link3 = (
-        upper.mass_kg,
-        upper.mass_kg * z_u,
-        inertia_u[0, 0] + upper.mass_kg * z_u**2,  # parallel-axis theorem
-        inertia_u[2, 2],
-        -DH_R_PER_UPPER_ARM_LENGTH[2] * upper.length_m * _SA[2],  # P3_y = -r3·sin α3
+        upper_mass,
+        upper_mass * z_u,
+        value(lambda a: a.upper_arm.inertia_kgm2[0, 0]) + upper_mass * z_u**2,  # parallel axes
+        value(lambda a: a.upper_arm.inertia_kgm2[2, 2]),
+        -DH_R_PER_UPPER_ARM_LENGTH[2] * upper_length * _SA[2],  # P3_y = -r3·sin α3
     )
     # Link 5's origin is the elbow and the hand is along -z5: forearm centre of mass at
     # z = -c_f, held point mass at z = -d (on the axis, so no axial inertia).
-    z_f = HAND_ALONG_Z5 * fore.com_from_proximal_m
+    z_f = HAND_ALONG_Z5 * value(lambda a: a.forearm.com_from_proximal_m)
     z_load = HAND_ALONG_Z5 * tool_distance_m
-    inertia_f = fore.inertia_kgm2
     link5 = (
-        fore.mass_kg + held_mass_kg,
-        fore.mass_kg * z_f + held_mass_kg * z_load,
-        inertia_f[0, 0] + fore.mass_kg * z_f**2 + held_mass_kg * z_load**2,
-        inertia_f[2, 2],
+        fore_mass + held_mass_kg,
+        fore_mass * z_f + held_mass_kg * z_load,
+        value(lambda a: a.forearm.inertia_kgm2[0, 0]) + fore_mass * z_f**2
+        + held_mass_kg * z_load**2,
+        value(lambda a: a.forearm.inertia_kgm2[2, 2]),
         tool_distance_m,
     )
     return link3, link5
@@ -405,10 +425,10 @@ def inverse_dynamics(
     q_rad,
     qd_rad_s,
     qdd_rad_s2,
-    segments: ArmSegments,
+    segments: ArmSegments | Sequence[ArmSegments],
     *,
-    tool_distance_m: float,
-    held_mass_kg: float = 0.0,
+    tool_distance_m,
+    held_mass_kg=0.0,
     force_on_hand_base_n=None,
     moment_on_hand_base_nm=None,
     force_along_forearm_n=0.0,
@@ -428,12 +448,13 @@ def inverse_dynamics(
     q_rad, qd_rad_s, qdd_rad_s2 : array_like, shape (5,) or (N, 5)
         DH joint angles [rad], velocities [rad/s] and accelerations [rad/s²]. A (5,) input is
         broadcast against (N, 5) ones.
-    segments : ArmSegments
-        Arm cylinders (:func:`ergofatigue.anthropometry.arm_segments`).
-    tool_distance_m : float
+    segments : ArmSegments or sequence of N ArmSegments
+        Arm cylinders (:func:`ergofatigue.anthropometry.arm_segments`); a sequence gives each
+        frame its own arm (a batch of different workers).
+    tool_distance_m : float or array_like, shape (N,)
         Distance [m] from the elbow to the tool point along the forearm toward the hand
         (:func:`default_tool_distance_m`: h_f + 0.02 m in Table 5).
-    held_mass_kg : float, optional
+    held_mass_kg : float or array_like, shape (N,), optional
         Rigid point mass [kg] held at the tool point: it has weight and inertia.
     force_on_hand_base_n : array_like, shape (3,) or (N, 3), optional
         Force [N] the environment applies on the hand at the tool point, base-frame axes.
@@ -494,12 +515,21 @@ def inverse_dynamics(
         )
     per_frame["force_along_forearm_n"] = axial.reshape(-1, 1)
     batched.append(axial.ndim == 1)
+    # Per-frame arms and loads: one value per frame (checked with the other inputs below).
+    arms = {
+        "segments": None if isinstance(segments, ArmSegments) else len(segments),
+        "tool_distance_m": _per_frame_count(tool_distance_m, "tool_distance_m"),
+        "held_mass_kg": _per_frame_count(held_mass_kg, "held_mass_kg"),
+    }
+    per_arm = {name: count for name, count in arms.items() if count is not None}
+    batched += [True] * len(per_arm)
 
     # Inputs with one row broadcast against the others, which must agree (N may be 0).
-    counts = {rows.shape[0] for rows in per_frame.values()} - {1}
+    sizes = {**{name: rows.shape[0] for name, rows in per_frame.items()}, **per_arm}
+    counts = set(sizes.values()) - {1}
     if len(counts) > 1:
-        sizes = ", ".join(f"{name} {rows.shape[0]}" for name, rows in per_frame.items())
-        raise ValueError(f"inputs disagree on the number of frames: {sizes}")
+        listed = ", ".join(f"{name} {n}" for name, n in sizes.items())
+        raise ValueError(f"inputs disagree on the number of frames: {listed}")
     n_frames = counts.pop() if counts else 1
     gravity = np.asarray(gravity_m_s2, dtype=np.float64)
     if gravity.shape != (3,):
@@ -524,7 +554,7 @@ def inverse_dynamics(
             block["q_rad"],
             block["qd_rad_s"],
             block["qdd_rad_s2"],
-            bodies,
+            tuple(tuple(v if np.size(v) == 1 else v[chunk] for v in link) for link in bodies),
             minus_gravity,
             None if force_env is None else tuple(force_env),
             None if moment_env is None else tuple(moment_env),

@@ -17,13 +17,9 @@ from .results import (
     CapabilityResult,
     CriterionOutcome,
     DutyGrid,
-    JointRow,
-    MemberSummary,
     MotionResult,
     Recommendation,
-    ScheduleMember,
     ScheduleResult,
-    ScheduleRow,
     TaskResult,
     bounded,
 )
@@ -69,8 +65,31 @@ def static_arm_torques_nm(task: Task) -> np.ndarray:
     with q̇ = q̈ = 0: segment weights (Eq. 7–9), the held mass at the tool point and the forces
     the environment applies on the hand.
     """
-    posture = task.posture or Posture()
-    return arm_torques_nm(task, [getattr(posture, joint) for joint in JOINTS])
+    return static_arm_torques_many([task])[0]
+
+
+def static_arm_torques_many(tasks: Sequence[Task]) -> np.ndarray:
+    """:func:`static_arm_torques_nm` of many tasks, shape (tasks, 5), in one inverse-dynamics
+    pass: one frame per task, each with its own arm and loads."""
+    from . import arm
+
+    torque_dh = np.empty((len(tasks), 5))
+    inputs = [_arm_inputs(task) for task in tasks]
+    # Tasks with and without an applied moment are computed apart, so that each task's
+    # torques are bit for bit those of computing it alone (a zero moment could flip a -0.0).
+    for with_moment in (False, True):
+        chosen = [i for i, (_, loads) in enumerate(inputs)
+                  if (loads["moment_on_hand_base_nm"] is not None) == with_moment]
+        if not chosen:
+            continue
+        postures = [tasks[i].posture or Posture() for i in chosen]
+        q = arm.dh_angles_rad([[getattr(p, joint) for joint in JOINTS] for p in postures])
+        loads = {name: np.array([inputs[i][1][name] for i in chosen], dtype=float)
+                 for name in inputs[chosen[0]][1] if with_moment or "moment" not in name}
+        zero = np.zeros(5)
+        torque_dh[chosen] = arm.inverse_dynamics(q, zero, zero, [inputs[i][0] for i in chosen],
+                                                 **loads)
+    return torque_dh * np.asarray(ANATOMICAL_SIGN)
 
 
 def task_tool_distance_m(task: Task) -> float:
@@ -83,15 +102,12 @@ def task_tool_distance_m(task: Task) -> float:
     return arm.default_tool_distance_m(arm_segments(task.worker.mass_kg, task.worker.height_m))
 
 
-def arm_torques_nm(task: Task, anatomical_deg) -> np.ndarray:
-    """Static joint torques [N·m], anatomical sign, of the task's worker and loads in the given
-    postures (anatomical angles [deg], shape (5,) or (N, 5)); :func:`static_arm_torques_nm` is
-    this at the task's own posture, :mod:`ergofatigue.posture` sweeps postures with it."""
-    from . import arm  # only tasks that describe a posture need the arm model
+def _arm_inputs(task: Task):
+    """The task's arm (Eq. 7–9) and the loads on it, as keyword arguments of
+    :func:`ergofatigue.arm.inverse_dynamics`."""
     from .anthropometry import arm_segments
 
     loads = task.loads or Loads()
-    segments = arm_segments(task.worker.mass_kg, task.worker.height_m)
     axial, base = 0.0, np.zeros(3)
     for force in loads.forces:
         if force.direction == "along_forearm":
@@ -100,13 +116,23 @@ def arm_torques_nm(task: Task, anatomical_deg) -> np.ndarray:
             direction = np.asarray(force.direction, dtype=float)
             # math.hypot: np.linalg.norm squares first and underflows to 0 for [1e-300, 0, 0].
             base += force.magnitude_n * direction / math.hypot(*force.direction)
-    q = arm.dh_angles_rad(anatomical_deg)
+    return arm_segments(task.worker.mass_kg, task.worker.height_m), {
+        "tool_distance_m": task_tool_distance_m(task), "held_mass_kg": loads.held_mass_kg,
+        "force_on_hand_base_n": base, "moment_on_hand_base_nm": loads.moment_nm,
+        "force_along_forearm_n": axial,
+    }
+
+
+def arm_torques_nm(task: Task, anatomical_deg) -> np.ndarray:
+    """Static joint torques [N·m], anatomical sign, of the task's worker and loads in the given
+    postures (anatomical angles [deg], shape (5,) or (N, 5)); :func:`static_arm_torques_nm` is
+    this at the task's own posture, :mod:`ergofatigue.posture` sweeps postures with it."""
+    from . import arm  # only tasks that describe a posture need the arm model
+
+    segments, loads = _arm_inputs(task)
     zero = np.zeros(5)
-    torque_dh = arm.inverse_dynamics(
-        q, zero, zero, segments, tool_distance_m=task_tool_distance_m(task),
-        held_mass_kg=loads.held_mass_kg, force_on_hand_base_n=base,
-        moment_on_hand_base_nm=loads.moment_nm, force_along_forearm_n=axial,
-    )
+    torque_dh = arm.inverse_dynamics(arm.dh_angles_rad(anatomical_deg), zero, zero, segments,
+                                     **loads)
     return torque_dh * np.asarray(ANATOMICAL_SIGN)
 
 
@@ -175,13 +201,20 @@ class LoadedPopulation:
     motion: MotionResult | None = None  # a recording's frame-by-frame evaluation (motion.py)
 
 
-def loaded_population(task: Task, path: str = "<task>") -> LoadedPopulation:
-    """Torques and per-member strengths, mean + z·SD of the loaded direction (Section 4.5)."""
+def loaded_population(task: Task, path: str = "<task>",
+                      torques_nm: dict[str, float] | None = None) -> LoadedPopulation:
+    """Torques and per-member strengths, mean + z·SD of the loaded direction (Section 4.5).
+
+    ``torques_nm``: the task's :func:`joint_torques_nm`, when already computed (a batch's are
+    computed together).
+    """
     if task.motion is not None:  # a recording: its peak loads, and the continuous evaluation
         from .motion import recording_population
 
         return recording_population(task, path)
-    joints, notes = loaded_joints(task, path, joint_torques_nm(task))
+    if torques_nm is None:
+        torques_nm = joint_torques_nm(task)
+    joints, notes = loaded_joints(task, path, torques_nm)
     z, percentile = member_percentiles(task)
     return population_at(joints, z, percentile, path, notes)
 
@@ -294,9 +327,15 @@ def evaluate_many(items: Sequence[tuple[Task, str]]) -> list[TaskResult | TaskFi
     """
     results: list[TaskResult | TaskFileError | None] = [None] * len(items)
     prepared, blocks = [], []
+    # The static arm of every task with a posture, in one inverse-dynamics pass.
+    posed = [i for i, (task, _) in enumerate(items)
+             if task.torques_nm is None and task.motion is None]
+    torques = dict(zip(posed, static_arm_torques_many([items[i][0] for i in posed]).tolist(),
+                       strict=True))
     for index, (task, path) in enumerate(items):
         try:
-            pop = loaded_population(task, path)
+            pop = loaded_population(task, path, None if index not in torques else
+                                    dict(zip(JOINTS, torques[index], strict=True)))
             # A criterion without a percentile (min_percent_capable only) judges no member:
             # it gets the median's metrics, which none of its checks reads.
             judged = [population_at(pop.joints,
@@ -336,97 +375,127 @@ def _endurance_notes(task: Task, pop: LoadedPopulation) -> list[str]:
 
 def _task_result(task: Task, path: str, pop: LoadedPopulation, metrics_nd: dict,
                  criteria_metrics: list[dict]) -> TaskResult:
-    m = _as_lists(metrics_nd)
+    m = metrics_nd
     index = m["index_integral" if task.model.fatigue_index == "integral"
               else "index_initial_rate"]
-    strength = pop.strength_nm.tolist()
-    rows, members = [], []
-    for i in range(len(pop.z)):
-        for k, joint in enumerate(pop.joints):
-            rows.append(JointRow(
-                percentile=float(pop.percentile[i]), z=float(pop.z[i]), joint=joint.joint,
-                direction=joint.direction, torque_nm=joint.torque_nm,
-                torque_signed_nm=joint.torque_signed_nm,
-                strength_nm=strength[i][k], relative_load=m["relative_load"][i][k],
-                endurance_s=bounded(m["endurance_s"][i][k]),
-                fatigue_index=bounded(index[i][k]), recovery_s=m["recovery_s"][i][k],
-                cycles=_count(m["cycles"][i][k]),
-            ))
-        k = int(np.argmin(metrics_nd["endurance_s"][i]))
-        members.append(MemberSummary(
-            percentile=float(pop.percentile[i]), z=float(pop.z[i]),
-            limiting_joint=pop.joints[k].joint, endurance_s=bounded(m["endurance_s"][i][k]),
-            cycles=_count(m["cycles"][i][k]),
-        ))
+    per_member, per_joint = _spreaders(pop)
+    rows = _rows({
+        "percentile": per_member(pop.percentile), "z": per_member(pop.z),
+        "joint": per_joint("joint"), "direction": per_joint("direction"),
+        "torque_nm": per_joint("torque_nm"), "torque_signed_nm": per_joint("torque_signed_nm"),
+        "strength_nm": _flat(pop.strength_nm), "relative_load": _flat(m["relative_load"]),
+        "endurance_s": _bounded(m["endurance_s"]), "fatigue_index": _bounded(index),
+        "recovery_s": _flat(m["recovery_s"]), "cycles": _counts(m["cycles"]),
+    })
+    # The limiting joint of a member has the shortest endurance.
+    limiting = np.argmin(m["endurance_s"], axis=1)
+    members = np.arange(len(pop.z))
     capability = None
     if population_wanted(task):
         from . import population  # root finding and quadrature: only when asked for
 
         capability = population.task_capability(task, path, pop.joints)
-    return TaskResult(
-        path=path, name=task.name, source=task.source, cycle=task.cycle, model=task.model,
-        torque_source=("explicit" if task.torques_nm is not None else
-                       "arm model" if pop.motion is None else "recording (peak load)"),
-        rows=rows, members=members, notes=[*pop.notes, *_endurance_notes(task, pop)],
-        schedule=_schedule_result(task, path, pop, metrics_nd),
-        criteria=[outcome for criterion, cm in zip(task.criteria, criteria_metrics, strict=True)
-                  for outcome in _check(criterion, task, pop.joints, cm, capability)],
-        capability=capability, motion=pop.motion,
-    )
+    # One validation of the whole tree: far cheaper than a model object per row.
+    return TaskResult.model_validate({
+        "path": path, "name": task.name, "source": task.source, "cycle": task.cycle,
+        "model": task.model,
+        "torque_source": ("explicit" if task.torques_nm is not None else
+                          "arm model" if pop.motion is None else "recording (peak load)"),
+        "rows": rows,
+        "members": _rows({
+            "percentile": pop.percentile.tolist(), "z": pop.z.tolist(),
+            "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
+            "endurance_s": _bounded(m["endurance_s"][members, limiting]),
+            "cycles": _counts(m["cycles"][members, limiting]),
+        }),
+        "notes": [*pop.notes, *_endurance_notes(task, pop)],
+        "schedule": _schedule_fields(task, path, pop, metrics_nd),
+        "criteria": [outcome for criterion, cm in zip(task.criteria, criteria_metrics,
+                                                      strict=True)
+                     for outcome in _check(criterion, task, pop.joints, cm, capability)],
+        "capability": capability, "motion": pop.motion,
+    })
 
 
-def _schedule_result(task: Task, path: str, pop: LoadedPopulation,
-                     metrics_nd: dict) -> ScheduleResult:
+def _schedule_fields(task: Task, path: str, pop: LoadedPopulation, metrics_nd: dict) -> dict:
+    """The fields of :class:`ScheduleResult` for the task's cycle (validated by the caller)."""
+    m = metrics_nd
     required = task.cycle.required_cycles
     load, strength = pop.load_nm, pop.strength_nm
-    worst_shift = metrics_nd["cycles_per_shift"].min(axis=1)
-    if required is None:
-        row_shifts, member_shifts = np.full(load.shape, np.inf), np.full(len(pop.z), np.inf)
-    else:
-        row_shifts = schedule.shifts_needed(required, metrics_nd["cycles_per_shift"])
-        member_shifts = schedule.shifts_needed(required, worst_shift)
+    worst_shift = m["cycles_per_shift"].min(axis=1)
+    row_shifts = (np.full(load.shape, np.inf) if required is None
+                  else schedule.shifts_needed(required, m["cycles_per_shift"]))
+    # Shifts fall as cycles per shift rise: the member needs those of its worst joint.
+    member_shifts = row_shifts.max(axis=1)
     # The limiting joint fails first; if none fails, it has the least relative margin.
-    relative_margin = (metrics_nd["steady_end_nm"] - load) / strength
-    limiting_index = [int(np.lexsort((relative_margin[i], metrics_nd["failure_time_s"][i]))[0])
-                      for i in range(len(pop.z))]
-    m = _as_lists(metrics_nd)
-    loads, strengths, shifts = load.tolist(), strength.tolist(), row_shifts.tolist()
-    rows, members = [], []
-    for i in range(len(pop.z)):
-        member_rows = []
-        for k, joint in enumerate(pop.joints):
-            end, torque = m["steady_end_nm"][i][k], loads[i][k]
-            member_rows.append(ScheduleRow(
-                percentile=float(pop.percentile[i]), z=float(pop.z[i]), joint=joint.joint,
-                direction=joint.direction, torque_nm=joint.torque_nm,
-                strength_nm=strengths[i][k], sustainable=end >= torque,
-                steady_start_nm=m["steady_start_nm"][i][k], steady_end_nm=end,
-                margin_nm=end - torque, failure_cycle=_count(m["failure_cycle"][i][k]),
-                failure_time_s=bounded(m["failure_time_s"][i][k]),
-                min_rest_s=bounded(m["min_rest_s"][i][k]),
-                max_work_s=bounded(m["max_work_s"][i][k]),
-                cycles_per_hour=_count(m["cycles_per_hour"][i][k]),
-                cycles_per_shift=_count(m["cycles_per_shift"][i][k]),
-                shifts_needed=_count(shifts[i][k]),
-            ))
-        rows += member_rows
-        limiting = member_rows[limiting_index[i]]
-        members.append(ScheduleMember(
-            percentile=limiting.percentile, z=limiting.z, limiting_joint=limiting.joint,
-            sustainable=all(r.sustainable for r in member_rows),
-            failure_cycle=limiting.failure_cycle, failure_time_s=limiting.failure_time_s,
-            cycles_per_hour=min(r.cycles_per_hour for r in member_rows),
-            cycles_per_shift=_count(worst_shift[i]), shifts_needed=_count(member_shifts[i]),
-        ))
+    relative_margin = (m["steady_end_nm"] - load) / strength
+    limiting = np.lexsort((relative_margin, m["failure_time_s"]), axis=1)[:, 0]
+    members = np.arange(len(pop.z))
+    sustainable = m["steady_end_nm"] >= load
+    per_member, per_joint = _spreaders(pop)
+    rows = _rows({
+        "percentile": per_member(pop.percentile), "z": per_member(pop.z),
+        "joint": per_joint("joint"), "direction": per_joint("direction"),
+        "torque_nm": per_joint("torque_nm"), "strength_nm": _flat(strength),
+        "sustainable": _flat(sustainable), "steady_start_nm": _flat(m["steady_start_nm"]),
+        "steady_end_nm": _flat(m["steady_end_nm"]),
+        "margin_nm": _flat(m["steady_end_nm"] - load),
+        "failure_cycle": _counts(m["failure_cycle"]),
+        "failure_time_s": _bounded(m["failure_time_s"]),
+        "min_rest_s": _bounded(m["min_rest_s"]), "max_work_s": _bounded(m["max_work_s"]),
+        "cycles_per_hour": _counts(m["cycles_per_hour"]),
+        "cycles_per_shift": _counts(m["cycles_per_shift"]),
+        "shifts_needed": _counts(row_shifts),
+    })
     c = task.cycle
-    return ScheduleResult(path=path, name=task.name, work_s=c.work_s, rest_s=c.rest_s,
-                          shift_s=c.shift_s, required_cycles=required, model=task.model,
-                          rows=rows, members=members)
+    return {
+        "path": path, "name": task.name, "work_s": c.work_s, "rest_s": c.rest_s,
+        "shift_s": c.shift_s, "required_cycles": required, "model": task.model, "rows": rows,
+        "members": _rows({
+            "percentile": pop.percentile.tolist(), "z": pop.z.tolist(),
+            "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
+            "sustainable": sustainable.all(axis=1).tolist(),
+            "failure_cycle": _counts(m["failure_cycle"][members, limiting]),
+            "failure_time_s": _bounded(m["failure_time_s"][members, limiting]),
+            "cycles_per_hour": _counts(m["cycles_per_hour"].min(axis=1)),
+            "cycles_per_shift": _counts(worst_shift), "shifts_needed": _counts(member_shifts),
+        }),
+    }
 
 
-def _as_lists(metrics_nd: dict) -> dict[str, list]:
-    """Nested Python lists: indexing them is far cheaper than indexing numpy scalars."""
-    return {key: value.tolist() for key, value in metrics_nd.items()}
+def _spreaders(pop: LoadedPopulation):
+    """Columns of (member, joint) rows, member-major: a member's value repeated over the
+    joints, and a joint's attribute repeated over the members."""
+    n_members, n_joints = pop.load_nm.shape
+
+    def per_member(values) -> list:
+        return np.repeat(values, n_joints).tolist()
+
+    def per_joint(attribute: str) -> list:
+        return [getattr(joint, attribute) for joint in pop.joints] * n_members
+
+    return per_member, per_joint
+
+
+def _rows(columns: dict[str, list]) -> list[dict]:
+    """Row dicts from equal-length columns."""
+    keys = list(columns)
+    return [dict(zip(keys, values, strict=True)) for values in zip(*columns.values(),
+                                                                   strict=True)]
+
+
+def _flat(values: np.ndarray) -> list:
+    return np.ravel(values).tolist()
+
+
+def _bounded(values: np.ndarray) -> list:
+    """Values, member-major, with None for unbounded (infinite) ones: JSON has no Infinity."""
+    return [None if math.isinf(v) else v for v in np.ravel(values).tolist()]
+
+
+def _counts(values: np.ndarray) -> list:
+    """Whole counts, member-major, with None for unbounded (infinite) ones."""
+    return [None if math.isinf(v) else int(v) for v in np.ravel(values).tolist()]
 
 
 def schedule_task(task: Task, path: str = "<task>", *, work_s: float | None = None,
@@ -443,7 +512,7 @@ def schedule_task(task: Task, path: str = "<task>", *, work_s: float | None = No
     task = task.model_copy(update={"cycle": task.cycle.model_copy(update=overrides)})
     pop = loaded_population(task, path)
     (m,) = _metrics_of_blocks([(task, pop)])
-    return _schedule_result(task, path, pop, m)
+    return ScheduleResult.model_validate(_schedule_fields(task, path, pop, m))
 
 
 def duty_cycle_grid(task: Task, works_s, rests_s, *, z: float | None = None,

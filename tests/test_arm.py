@@ -545,3 +545,28 @@ def test_shapes_and_broadcasting():
     assert inverse_dynamics(empty, ZERO, ZERO, arm, tool_distance_m=0.27).shape == (0, 5)
     assert forward_kinematics(q, 0.3).shape == (6, 5, 4, 4)
     assert elbow_position_m(q, 0.3).shape == tool_point_m(q, 0.3, 0.2).shape == (6, 3)
+
+
+def test_a_batch_of_different_arms_equals_each_arm_alone():
+    """inverse_dynamics with one arm, tool distance and held mass per frame (a batch of
+    workers, as `evaluate` runs a folder) gives, bit for bit, each frame computed alone; a
+    chunk size smaller than the batch exercises the slicing of the per-frame arms."""
+    rng = np.random.default_rng(7)
+    n = 37
+    arms = [arm_segments(rng.uniform(45, 120), rng.uniform(1.45, 2.0)) for _ in range(n)]
+    q = dh_angles_rad(rng.uniform(ANATOMICAL_LOW_DEG, ANATOMICAL_HIGH_DEG, (n, 5)))
+    qd, qdd = rng.normal(0, 2, (n, 5)), rng.normal(0, 5, (n, 5))
+    tool = np.array([default_tool_distance_m(a) for a in arms]) + rng.uniform(0, 0.1, n)
+    held, axial = rng.uniform(0, 5, n), rng.uniform(0, 50, n)
+    force, moment = rng.normal(0, 20, (n, 3)), rng.normal(0, 2, (n, 3))
+    batch = inverse_dynamics(q, qd, qdd, arms, tool_distance_m=tool, held_mass_kg=held,
+                             force_on_hand_base_n=force, moment_on_hand_base_nm=moment,
+                             force_along_forearm_n=axial, chunk_size=8)
+    alone = np.array([inverse_dynamics(q[i], qd[i], qdd[i], arms[i], tool_distance_m=tool[i],
+                                       held_mass_kg=held[i], force_on_hand_base_n=force[i],
+                                       moment_on_hand_base_nm=moment[i],
+                                       force_along_forearm_n=axial[i]) for i in range(n)])
+    assert batch.shape == (n, 5)
+    np.testing.assert_array_equal(batch, alone)
+    with pytest.raises(ValueError, match="disagree on the number of frames"):
+        inverse_dynamics(q, qd, qdd, arms[:5], tool_distance_m=tool)

@@ -219,3 +219,18 @@ def test_no_progress_bar_when_stderr_is_a_pipe(cli, tmp_path):
         _folder(tmp_path, **{f"t{i:02d}.yaml": PASSING})
     out = cli("evaluate", tmp_path, "--format", "json")
     assert out.returncode == 0 and out.stderr == b""
+
+
+def test_a_folder_gives_each_file_the_result_it_has_alone():
+    """A batch computes its tasks together (one arm pass, one vectorised model pass); every
+    task's result must still be exactly that of evaluating the file alone. The shipped library
+    mixes explicit torques, postures, applied moments, recordings and strength surfaces."""
+    from ergofatigue.batch import iter_outcomes, task_files
+
+    together = list(iter_outcomes([TASKS]))
+    files = list(task_files([TASKS]))
+    assert [o.checked.path for o in together] == files and len(files) > 20
+    for outcome, path in zip(together, files, strict=True):
+        (alone,) = iter_outcomes([path])
+        assert outcome.checked == alone.checked
+        assert outcome.json_text == alone.json_text, path
