@@ -337,21 +337,33 @@ def evaluate_many(items: Sequence[tuple[Task, str]]) -> list[TaskResult | TaskFi
             pop = loaded_population(task, path, None if index not in torques else
                                     dict(zip(JOINTS, torques[index], strict=True)))
             # A criterion without a percentile (min_percent_capable only) judges no member:
-            # it gets the median's metrics, which none of its checks reads.
-            judged = [population_at(pop.joints,
-                                    [NormalDist().inv_cdf((c.percentile or 50.0) / 100.0)],
-                                    [c.percentile or 50.0], path) for c in task.criteria]
+            # it gets the median's metrics, which none of its checks reads. A member the
+            # population has already is not computed twice.
+            judged = []
+            for c in task.criteria:
+                p = c.percentile or 50.0
+                z = NormalDist().inv_cdf(p / 100.0)
+                same = np.flatnonzero((pop.percentile == p) & (pop.z == z))
+                judged.append(int(same[0]) if same.size else
+                              population_at(pop.joints, [z], [p], path))
         except TaskFileError as error:
             results[index] = error
             continue
-        prepared.append((index, task, path, pop, len(blocks)))
-        blocks += [(task, pop)] + [(task, member) for member in judged]
+        prepared.append((index, task, path, pop, len(blocks), judged))
+        blocks += [(task, pop)] + [(task, m) for m in judged if not isinstance(m, int)]
     computed = _metrics_of_blocks(blocks)
     # model.endurance_model other than Ma's replaces endurance and cycles (ergofatigue.compare).
     computed = [_with_endurance_model(task, member, m)
                 for (task, member), m in zip(blocks, computed, strict=True)]
-    for index, task, path, pop, first in prepared:
-        criteria_metrics = computed[first + 1: first + 1 + len(task.criteria)]
+    for index, task, path, pop, first, judged in prepared:
+        criteria_metrics, block = [], first + 1
+        for member in judged:
+            if isinstance(member, int):  # row `member` of the population's own metrics
+                criteria_metrics.append({key: value[member:member + 1]
+                                         for key, value in computed[first].items()})
+            else:
+                criteria_metrics.append(computed[block])
+                block += 1
         results[index] = _task_result(task, path, pop, computed[first], criteria_metrics)
     return results  # type: ignore[return-value]
 

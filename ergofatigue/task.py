@@ -716,15 +716,14 @@ _PLAIN_INT = re.compile(r"[-+]?(?:0|[1-9][0-9]*)")
 _BOOLS = yaml.constructor.SafeConstructor.bool_values
 
 
-def _quick_scalar(event) -> Any:
-    """The value of a plain or quoted scalar event, as the loaders would construct it."""
-    if event.anchor is not None or event.tag is not None:
-        raise _NotPlain  # anchors and explicit tags: the loaders' business
-    value = event.value
-    if not event.implicit[0]:
-        return value  # quoted: a string
-    rules = _IMPLICIT.get(value[:1] if value else "", ())
-    tag = next((tag for tag, rule in rules if rule.match(value)), None)
+def _resolved(value: str, rules) -> Any:
+    """A plain scalar's value, as the loaders would construct it, given the implicit resolvers
+    of its first character."""
+    tag = None
+    for candidate, rule in rules:
+        if rule.match(value):
+            tag = candidate
+            break
     if tag is None:
         return value
     if tag == _YAML + "float" and "_" not in value and ":" not in value:
@@ -738,13 +737,18 @@ def _quick_scalar(event) -> Any:
     raise _NotPlain  # other spellings (0x1F, 1_000, sexagesimal), timestamps, merge keys
 
 
-def _quick_load(text: str) -> tuple[Any, dict[int, dict[Any, int]]]:
+def _quick_load(text: str, with_lines: bool = True) -> tuple[Any, dict[int, dict[Any, int]]
+                                                            | None]:
     """Build a plain document straight from libyaml's events: mappings, lists and untagged
     scalars, no anchors, aliases, tags, merge keys or duplicate keys, at most
     :data:`MAX_DEPTH` deep and :data:`MAX_VALUES` values. It builds the same data and lines as
     :class:`_Loader` about 3× faster (no nodes, no constructor machinery); on anything else it
     raises :class:`_NotPlain` and :func:`parse_yaml` lets the loaders read the text.
+    ``with_lines=False`` skips the lines (``None``): they are only needed to report problems.
     """
+    mapping_start, sequence_start = yaml.MappingStartEvent, yaml.SequenceStartEvent
+    mapping_end, sequence_end, scalar = yaml.MappingEndEvent, yaml.SequenceEndEvent, \
+        yaml.ScalarEvent
     parser = _Parser(text)
     try:
         get = parser.get_event
@@ -755,57 +759,65 @@ def _quick_load(text: str) -> tuple[Any, dict[int, dict[Any, int]]]:
             raise _NotPlain
         key_lines: dict[int, dict[Any, int]] = {}
         root: Any = None
-        # Open collections: [container, its lines, the pending key (mappings) or _NO_KEY].
+        # Open collections: [container, its lines (or None), the pending key or _NO_KEY].
         stack: list[list] = []
         values = 0
         while True:
             event = get()
             kind = type(event)
-            if kind is yaml.MappingEndEvent or kind is yaml.SequenceEndEvent:
+            if kind is mapping_end or kind is sequence_end:
                 if stack[-1][2] is not _NO_KEY:
                     raise _NotPlain  # a key without its value: not from libyaml, but be sure
                 stack.pop()
                 if not stack:
                     break
                 continue
-            if kind is yaml.ScalarEvent:
-                value, opened = _quick_scalar(event), False
-            elif kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+            if kind is scalar:
+                if event.anchor is not None or event.tag is not None:
+                    raise _NotPlain  # anchors and explicit tags: the loaders' business
+                value, opened = event.value, False
+                if event.implicit[0]:  # plain, not quoted: maybe a number, bool or null
+                    rules = _IMPLICIT.get(value[:1])
+                    if rules is not None:
+                        value = _resolved(value, rules)
+            elif kind is mapping_start or kind is sequence_start:
                 if event.anchor is not None or (event.tag is not None and not event.implicit):
                     raise _NotPlain
-                value, opened = ({} if kind is yaml.MappingStartEvent else []), True
+                value, opened = ({} if kind is mapping_start else []), True
             else:
                 raise _NotPlain  # aliases; a document end inside a collection cannot happen
             values += 1
             if values > MAX_VALUES or len(stack) >= MAX_DEPTH - 1:
                 raise _NotPlain  # the loaders refuse it, with their message and line
-            line = event.start_mark.line + 1
             if not stack:
                 root = value
             else:
                 top = stack[-1]
                 container, lines = top[0], top[1]
                 if type(container) is list:
-                    lines[len(container)] = line
+                    if lines is not None:
+                        lines[len(container)] = event.start_mark.line + 1
                     container.append(value)
                 elif top[2] is _NO_KEY:  # a key: a scalar, not seen before
-                    if opened or value in container or value in lines:
+                    if opened or value in container:
                         raise _NotPlain
                     top[2] = value
-                    lines[value] = line
+                    if lines is not None:
+                        lines[value] = event.start_mark.line + 1
                     continue
                 else:
                     container[top[2]] = value
                     top[2] = _NO_KEY
             if opened:
-                lines_of_value: dict[Any, int] = {}
-                key_lines[id(value)] = lines_of_value
+                lines_of_value: dict[Any, int] | None = {} if with_lines else None
+                if with_lines:
+                    key_lines[id(value)] = lines_of_value
                 stack.append([value, lines_of_value, _NO_KEY])
             elif not stack:
                 break  # the document is one scalar
         if type(get()) is not yaml.DocumentEndEvent or type(get()) is not yaml.StreamEndEvent:
             raise _NotPlain  # more than one document
-        return root, key_lines
+        return root, key_lines if with_lines else None
     except (yaml.YAMLError, ValueError, TypeError, KeyError, OverflowError) as error:
         raise _NotPlain from error
     finally:
@@ -815,13 +827,17 @@ def _quick_load(text: str) -> tuple[Any, dict[int, dict[Any, int]]]:
 _NO_KEY = object()
 
 
-def parse_yaml(text: str, path: str) -> tuple[Any, dict[int, dict[Any, int]]]:
-    """Parse one YAML document safely; return the data and the line of every key and item."""
+def parse_yaml(text: str, path: str, with_lines: bool = True
+               ) -> tuple[Any, dict[int, dict[Any, int]] | None]:
+    """Parse one YAML document safely; return the data and the line of every key and item.
+
+    ``with_lines=False`` may skip the lines (then ``None``) where that is faster.
+    """
     if not text.strip():  # empty or whitespace only (YAML would stumble on a tab)
         return None, {}
     if _FastLoader is not None:  # libyaml's events are there
         try:
-            return _quick_load(text)
+            return _quick_load(text, with_lines)
         except _NotPlain:
             pass
     fast = (_FastLoader is not None
@@ -1296,6 +1312,13 @@ def task_from_data(data: Any, path: str = "<task>", key_lines=None) -> Task:
 
 def load_task(path: str | Path) -> Task:
     """Read, parse and validate one task file."""
-    path = Path(path)
-    data, key_lines = parse_yaml(read_text(path), str(path))
-    return task_from_data(data, str(path), key_lines)
+    path, text = Path(path), read_text(path)
+    # Most files are valid: their lines are found only when there is a problem to point at.
+    data, key_lines = parse_yaml(text, str(path), with_lines=False)
+    if key_lines is not None:
+        return task_from_data(data, str(path), key_lines)
+    try:
+        return task_from_data(data, str(path), {})
+    except TaskFileError:
+        data, key_lines = parse_yaml(text, str(path))
+        return task_from_data(data, str(path), key_lines)

@@ -45,6 +45,8 @@ def _same_as_the_loader(text: str) -> bool:
     assert quick[0] == careful[0]
     assert repr(quick[0]) == repr(careful[0])  # same types too (1 vs 1.0 vs True)
     assert _lines_by_path(*quick) == _lines_by_path(*careful)
+    data, no_lines = T._quick_load(text, with_lines=False)  # load_task's first reading
+    assert no_lines is None and repr(data) == repr(careful[0])
     return True
 
 
