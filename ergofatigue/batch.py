@@ -15,7 +15,7 @@ from pathlib import Path
 from . import __version__
 from .errors import Problem, TaskFileError
 from .pipeline import evaluate_many
-from .results import ProblemRecord, Report, TaskResult
+from .results import ProblemRecord, Report, TaskResult, task_report_text
 from .task import load_task
 
 TASK_SUFFIXES = (".yaml", ".yml")
@@ -45,17 +45,17 @@ class Checked:
 class Outcome:
     """One file of a batch: :attr:`checked`, and the task's result (``None`` for a bad file).
 
-    The result is held as a :class:`TaskResult` or as its JSON text (``indent=2``, as in the
-    report), and converted on demand. Between processes it travels as that text: a task's
-    result is some 60 pydantic objects, which pickle about 3× slower than they dump to JSON,
-    and a JSON report only needs the text.
+    The result is held as a :class:`TaskResult` or as its JSON text (as a report lists it,
+    :func:`~ergofatigue.results.task_report_text`), and converted on demand. Between processes
+    it travels as that text: a task's result is some 60 pydantic objects, which pickle about
+    3× slower than they dump to JSON, and a JSON report only needs the text.
     """
 
     __slots__ = ("_json", "_result", "checked")
 
     def __init__(self, checked: Checked, result: TaskResult | None = None,
-                 json_text: str | None = None):
-        self.checked, self._result, self._json = checked, result, json_text
+                 report_text: str | None = None):
+        self.checked, self._result, self._json = checked, result, report_text
 
     @classmethod
     def of(cls, path: Path, result: TaskResult | list[Problem]) -> Outcome:
@@ -71,14 +71,14 @@ class Outcome:
         return self._result
 
     @property
-    def json_text(self) -> str | None:
-        """The result as it appears in a JSON report (``indent=2``); ``None`` for a bad file."""
+    def report_text(self) -> str | None:
+        """The result as a JSON report lists it; ``None`` for a bad file."""
         if self._json is None and self._result is not None:
-            self._json = self._result.model_dump_json(indent=2)
+            self._json = task_report_text(self._result, __version__)
         return self._json
 
     def __reduce__(self):
-        return Outcome, (self.checked, None, self.json_text)
+        return Outcome, (self.checked, None, self.report_text)
 
 
 def evaluate_chunk(paths: list[Path]) -> list[Outcome]:

@@ -198,7 +198,7 @@ def _stream_json(outcomes, checked: list, output: Path | None) -> None:
     from .results import write_report_json
 
     def write(stream) -> None:
-        texts = (o.json_text for o in outcomes if o.json_text is not None)
+        texts = (o.report_text for o in outcomes if o.report_text is not None)
         write_report_json(stream, __version__, texts,
                           lambda: problem_records(p for c in checked for p in c.problems))
         stream.write("\n")

@@ -7,17 +7,21 @@ does that for the 5-joint arm of :mod:`ergofatigue.arm`:
 1. **Parse** the recording: CSV (a time column in seconds and joint angles in degrees, named
    columns) or OpenSim ``.mot``/``.sto`` (header up to ``endheader``, ``inDegrees=yes|no``
    honoured; format of [2]_). Columns map to our joints through the task's ``motion.columns``.
-   Numbers are parsed by a vectorised byte parser (see :func:`_parse_block`): ``np.loadtxt``
-   and ``np.fromstring`` take 5–20 s for 2.88 M rows on the reference machine.
+   Numbers are parsed by a vectorised byte parser (see :func:`_parse_block`), blocks of the
+   file on worker threads. For the 2.88 M rows of ``bench/bench_motion.py`` on the 2-core
+   reference machine it takes 1.7 s on one thread and 1.15 s on two; ``np.loadtxt`` (numpy
+   2.4) takes 1.8 s and holds the GIL (no faster on two threads), ``np.fromstring`` 2.9 s.
 2. **Check the time stamps**: strictly increasing, and uniform: every step within 1 % of the
    median step. Jittery or gappy recordings are refused (resample them upstream): the
    differentiator assumes a uniform step, and silently bridging a gap would invent motion.
 3. **Differentiate** the angles with a Savitzky–Golay filter [3]_ (:data:`SMOOTHING_ORDER`,
    :data:`SMOOTHING_WINDOW_S`): velocities and accelerations from a local least-squares
    polynomial. The angles themselves enter the inverse dynamics unsmoothed.
-4. **Inverse dynamics** over all frames in chunks (:func:`ergofatigue.arm.inverse_dynamics`):
+4. **Inverse dynamics** over all frames in chunks (:func:`ergofatigue.arm.inverse_dynamics_rows`,
+   the Newton–Euler kernel of :func:`~ergofatigue.arm.inverse_dynamics` on one row per joint):
    the torque of every joint at every frame, with the loads of the task (constant), of a
-   piecewise-constant ``load_schedule``, or of columns of the recording.
+   piecewise-constant ``load_schedule`` (every load, the held mass too, taken per frame), or
+   of columns of the recording.
 5. **Capacity over time**, exactly: frame i holds its torque from t_i to t_(i+1) (zero-order
    hold; the last frame ends the recording), so capacity follows the closed form of a constant
    load on every frame (:func:`ergofatigue.fatigue.capacity_history_nm`, a scan of affine maps:
@@ -93,11 +97,18 @@ CHUNK_FRAMES = 65_536
 #: call takes the GIL once: 16 384 frames ran the bench's inverse dynamics in 0.53 s on two
 #: threads against 0.64 s for 8 192 and 0.85 s for 4 096 (serially all within 10 %).
 KERNEL_FRAMES = 16_384
-#: Bytes read from the recording at a time (one block for a parse worker). With two parse
-#: threads on the 2-core reference machine, 0.5–1 MiB blocks parsed fastest (64 KiB: the
-#: per-call overhead of the ~40 numpy calls per block dominates; 2 MiB: the temporaries
-#: outgrow the caches).
-READ_BYTES = 1 << 20
+#: Bytes parsed at a time by a worker (a block of whole lines). With two parse threads on the
+#: 2-core reference machine, 0.5–1 MiB blocks parsed fastest (64 KiB: the per-call overhead
+#: of the ~40 numpy calls per block dominates; 2 MiB: the temporaries outgrow the caches).
+BLOCK_BYTES = 1 << 20
+#: Bytes read from the recording at a time, then cut into blocks. Larger than a block for the
+#: memory allocator's sake: glibc hands freed memory back to the OS once more than twice its
+#: "mmap threshold" is free, and raises that threshold to the size of the largest block it
+#: has freed (mallopt(3), M_MMAP_THRESHOLD). With 1 MiB reads, every block's ~10 MB of parse
+#: temporaries went back to the OS and was faulted in again (page faults: 0.6–0.9 s of kernel
+#: time for the 8-hour bench recording); once an 8 MiB read buffer has been freed they are
+#: kept and reused (0.3 s less wall time). Elsewhere this costs nothing.
+READ_BYTES = 8 << 20
 #: Most threads for the parse and the per-chunk inverse dynamics (fewer when fewer CPUs are
 #: available to the process). Each keeps up to two blocks or chunks in flight (a few MB each),
 #: and past a few threads the in-order work of the calling thread (the capacity scans) limits
@@ -443,7 +454,7 @@ def _data_blocks(stream, layout: _Layout, path: str, index: list[int]) -> Iterat
 
 
 def _raw_blocks(stream) -> Iterator[bytes]:
-    """Blocks of complete data lines, READ_BYTES at a time."""
+    """Blocks of complete data lines, about BLOCK_BYTES each, read READ_BYTES at a time."""
     carry = b""
     while True:
         chunk = stream.read(READ_BYTES)
@@ -462,8 +473,14 @@ def _raw_blocks(stream) -> Iterator[bytes]:
             if cut == 0:
                 carry = data
                 continue
-        block, carry = data[:cut], data[cut:]
-        yield block
+        carry = data[cut:]
+        start = 0
+        while start < cut:  # blocks of about BLOCK_BYTES, each ending at a line end
+            stop = cut if cut - start <= BLOCK_BYTES else (
+                data.rfind(b"\n", start, start + BLOCK_BYTES) + 1
+                or data.find(b"\n", start + BLOCK_BYTES) + 1)  # or a line longer than that
+            yield data[start:stop]
+            start = stop
         if last:
             return
 
@@ -488,12 +505,15 @@ def _content_end(data: bytes) -> int:
 # digits); longer numbers are within 2 ulp. Anything else (exponents, '+', nan, letters, empty
 # cells, wrong field counts) falls back to a per-line parser that also names the bad cell.
 _U64 = np.uint64
-_ALL_BYTES = _U64(0xFFFFFFFFFFFFFFFF)
 _POW10 = 10.0 ** np.arange(23)
 _UPOW10 = np.array([10**i for i in range(20)], dtype=_U64)
 _SWAR = tuple(_U64(v) for v in (0x0F0F0F0F0F0F0F0F, 2561, 8, 0x00FF00FF00FF00FF, 6553601, 16,
                                 0x0000FFFF0000FFFF, 42949672960001, 32))
 _PAD = 16  # bytes before the block so that every 8-byte word read lies inside the buffer
+#: _KEEP[k] keeps the last (highest) k bytes of a little-endian word: a lookup per number
+#: instead of computing the shift (four passes over the numbers).
+_KEEP = np.array([0] + [(0xFFFFFFFFFFFFFFFF << (8 * (8 - k))) & 0xFFFFFFFFFFFFFFFF
+                        for k in range(1, 9)], dtype=_U64)
 
 
 def _swar8(words: np.ndarray) -> np.ndarray:
@@ -508,15 +528,21 @@ def _swar8(words: np.ndarray) -> np.ndarray:
     return words
 
 
-def _digits(words: np.ndarray, ends: np.ndarray, counts: np.ndarray, nwords: int) -> np.ndarray:
-    """Integer value of the ``counts[i]`` digits just before padded offset ``ends[i]``."""
+def _words_before(padded: np.ndarray, j: int) -> np.ndarray:
+    """The (overlapping, unaligned) 8-byte words of a block padded by _PAD bytes in front:
+    element e holds the 8 bytes that end 8·j bytes before the block's offset e. A gather at
+    the token ends themselves then needs no index arithmetic."""
+    return np.ndarray(shape=(padded.size - _PAD + 1,), dtype=_U64, buffer=padded,
+                      offset=_PAD - 8 * (j + 1), strides=(1,))
+
+
+def _digits(padded: np.ndarray, ends: np.ndarray, counts: np.ndarray, nwords: int) -> np.ndarray:
+    """Integer value of the ``counts[i]`` digits just before block offset ``ends[i]``."""
     total = None
     for j in range(nwords):
-        word = words[ends - 8 * (j + 1)]  # the gathers are the costly step: 2 per number
+        word = _words_before(padded, j)[ends]  # the gathers are the costly step: 2 per number
         kept = counts if nwords == 1 else np.clip(counts - 8 * j, 0, 8)
-        # Keep the last `kept` bytes (the highest ones): all bits shifted up by 8·(8 − kept);
-        # numpy shifts by ≥ 64 bits give 0, the mask of no byte.
-        word &= np.left_shift(_ALL_BYTES, (8 - kept).astype(_U64) * _U64(8))
+        word &= _KEEP[kept]  # the last `kept` bytes: the digits (the highest bytes)
         _swar8(word)
         if total is None:
             total = word
@@ -600,10 +626,8 @@ def _values_fast(b: np.ndarray, ncols: int, starts, ends, dots, minus) -> np.nda
     padded = np.empty(b.size + _PAD, dtype=np.uint8)
     padded[:_PAD] = 48
     padded[_PAD:] = b
-    # Every (overlapping, unaligned) 8-byte word of the block: words[k] = bytes k .. k+7.
-    words = np.ndarray(shape=(padded.size - 7,), dtype=_U64, buffer=padded, strides=(1,))
-    whole = _digits(words, dot + _PAD, integer, 1 if widest_integer <= 8 else 2)
-    part = (_digits(words, ends + _PAD, fraction, 1 if widest_fraction <= 8 else 2)
+    whole = _digits(padded, dot, integer, 1 if widest_integer <= 8 else 2)
+    part = (_digits(padded, ends, fraction, 1 if widest_fraction <= 8 else 2)
             if widest_fraction else np.zeros(count, dtype=_U64))
     # Machine-written columns have a fixed number of decimals: then the powers of ten are one
     # per column (no per-number lookup).

@@ -6,6 +6,7 @@ the JSON never holds NaN or Infinity tokens.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Iterable
 
@@ -187,20 +188,39 @@ class Report(_Result):
 _NO_TASKS = '"tasks": []'
 
 
+@functools.lru_cache(maxsize=4)
+def _report_frame(version: str) -> tuple[str, str]:
+    """The JSON (indent=2) of a report without tasks or errors, split where the task list is."""
+    head, tail = Report(version=version, tasks=[]).model_dump_json(indent=2).split(_NO_TASKS)
+    return head + '"tasks": [', tail
+
+
+def task_report_text(result: TaskResult, version: str) -> str:
+    """``result`` as a report's JSON (indent=2) lists it: indented to the depth of the task
+    list. It is cut out of pydantic's dump of a one-task report, so that writing a report
+    task by task (:func:`write_report_json`) needs no re-indenting."""
+    text = Report(version=version, tasks=[result]).model_dump_json(indent=2)
+    head, tail = _report_frame(version)
+    opening, closing = head + "\n", "\n  ]" + tail
+    if not (text.startswith(opening) and text.endswith(closing)):  # pragma: no cover
+        raise AssertionError("pydantic's JSON layout of a report changed")
+    return text[len(opening):len(text) - len(closing)]
+
+
 def write_report_json(stream, version: str, task_texts: Iterable[str],
                       errors: Callable[[], list[ProblemRecord]]) -> None:
     """Write ``Report(...).model_dump_json(indent=2)`` to ``stream`` one task at a time.
 
-    ``task_texts`` are the tasks' ``model_dump_json(indent=2)``; ``errors()`` is called after
-    the last task. A report of a large library is then never held in memory whole. The frame
-    around the tasks is pydantic's own output for an empty report, so the bytes are the same
-    as :meth:`Report.model_dump_json` (tests/test_batch.py compares them).
+    ``task_texts`` are the tasks' :func:`task_report_text`; ``errors()`` is called after the
+    last task. A report of a large library is then never held in memory whole. The frame
+    around the tasks is pydantic's own output for an empty report, so the bytes are those of
+    :meth:`Report.model_dump_json` (tests/test_batch.py compares them).
     """
-    head, _ = Report(version=version, tasks=[]).model_dump_json(indent=2).split(_NO_TASKS)
-    stream.write(head + '"tasks": [')
+    head, _ = _report_frame(version)
+    stream.write(head)
     separator = "\n"
     for text in task_texts:
-        stream.write(separator + "    " + text.replace("\n", "\n    "))
+        stream.write(separator + text)
         separator = ",\n"
     if separator != "\n":  # at least one task: the list's closing bracket on its own line
         stream.write("\n  ")

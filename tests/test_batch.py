@@ -120,10 +120,11 @@ def test_batch_formats_cover_every_task(cli, fmt):
 def _report_text(report: Report) -> str:
     import io
 
-    from ergofatigue.results import write_report_json
+    from ergofatigue.results import task_report_text, write_report_json
 
     stream = io.StringIO()
-    write_report_json(stream, report.version, (t.model_dump_json(indent=2) for t in report.tasks),
+    write_report_json(stream, report.version,
+                      (task_report_text(t, report.version) for t in report.tasks),
                       lambda: report.errors)
     return stream.getvalue()
 
@@ -153,7 +154,7 @@ def test_several_processes_give_the_outcomes_of_one(tmp_path, monkeypatch):
     one = list(batch.iter_outcomes([tmp_path], jobs=1))
     two = list(batch.iter_outcomes([tmp_path], jobs=2))
     assert [o.checked for o in one] == [o.checked for o in two]
-    assert [o.json_text for o in one] == [o.json_text for o in two]
+    assert [o.report_text for o in one] == [o.report_text for o in two]
     assert [o.result for o in one] == [o.result for o in two]
     assert sum(bool(o.checked.problems) for o in two) == 1
     assert sum(bool(o.checked.unmet) for o in two) == 1
@@ -233,4 +234,4 @@ def test_a_folder_gives_each_file_the_result_it_has_alone():
     for outcome, path in zip(together, files, strict=True):
         (alone,) = iter_outcomes([path])
         assert outcome.checked == alone.checked
-        assert outcome.json_text == alone.json_text, path
+        assert outcome.report_text == alone.report_text, path
