@@ -758,19 +758,23 @@ def _quick_load(text: str, with_lines: bool = True) -> tuple[Any, dict[int, dict
         if type(start) is not yaml.DocumentStartEvent or start.version or start.tags:
             raise _NotPlain
         key_lines: dict[int, dict[Any, int]] = {}
-        root: Any = None
-        # Open collections: [container, its lines (or None), the pending key or _NO_KEY].
-        stack: list[list] = []
+        # The innermost open collection (container, its lines or None, whether it is a list,
+        # the pending key of a mapping or _NO_KEY); the outer ones wait on the stack.
+        container: Any = None
+        lines: dict[Any, int] | None = None
+        is_list, key = False, _NO_KEY
+        stack: list[tuple] = []
+        root: Any = _NO_KEY
         values = 0
         while True:
             event = get()
             kind = type(event)
             if kind is mapping_end or kind is sequence_end:
-                if stack[-1][2] is not _NO_KEY:
+                if key is not _NO_KEY:
                     raise _NotPlain  # a key without its value: not from libyaml, but be sure
-                stack.pop()
                 if not stack:
                     break
+                container, lines, is_list, key = stack.pop()
                 continue
             if kind is scalar:
                 if event.anchor is not None or event.tag is not None:
@@ -783,38 +787,39 @@ def _quick_load(text: str, with_lines: bool = True) -> tuple[Any, dict[int, dict
             elif kind is mapping_start or kind is sequence_start:
                 if event.anchor is not None or (event.tag is not None and not event.implicit):
                     raise _NotPlain
+                if len(stack) >= MAX_DEPTH - 2:
+                    raise _NotPlain  # the loaders refuse it, with their message and line
                 value, opened = ({} if kind is mapping_start else []), True
             else:
                 raise _NotPlain  # aliases; a document end inside a collection cannot happen
             values += 1
-            if values > MAX_VALUES or len(stack) >= MAX_DEPTH - 1:
-                raise _NotPlain  # the loaders refuse it, with their message and line
-            if not stack:
+            if values > MAX_VALUES:
+                raise _NotPlain  # the loaders refuse it, with their message
+            if root is _NO_KEY:
                 root = value
+                if not opened:
+                    break  # the document is one scalar
+            elif is_list:
+                if lines is not None:
+                    lines[len(container)] = event.start_mark.line + 1
+                container.append(value)
+            elif key is _NO_KEY:  # a key: a scalar, not seen before
+                if opened or value in container:
+                    raise _NotPlain
+                key = value
+                if lines is not None:
+                    lines[value] = event.start_mark.line + 1
+                continue
             else:
-                top = stack[-1]
-                container, lines = top[0], top[1]
-                if type(container) is list:
-                    if lines is not None:
-                        lines[len(container)] = event.start_mark.line + 1
-                    container.append(value)
-                elif top[2] is _NO_KEY:  # a key: a scalar, not seen before
-                    if opened or value in container:
-                        raise _NotPlain
-                    top[2] = value
-                    if lines is not None:
-                        lines[value] = event.start_mark.line + 1
-                    continue
-                else:
-                    container[top[2]] = value
-                    top[2] = _NO_KEY
+                container[key] = value
+                key = _NO_KEY
             if opened:
-                lines_of_value: dict[Any, int] | None = {} if with_lines else None
+                if container is not None:
+                    stack.append((container, lines, is_list, key))
+                container, is_list, key = value, kind is sequence_start, _NO_KEY
+                lines = {} if with_lines else None
                 if with_lines:
-                    key_lines[id(value)] = lines_of_value
-                stack.append([value, lines_of_value, _NO_KEY])
-            elif not stack:
-                break  # the document is one scalar
+                    key_lines[id(value)] = lines
         if type(get()) is not yaml.DocumentEndEvent or type(get()) is not yaml.StreamEndEvent:
             raise _NotPlain  # more than one document
         return root, key_lines if with_lines else None
