@@ -9,6 +9,7 @@ main process and its workers). Usage: python bench/bench_batch.py [N_TASKS] [JOB
 
 from __future__ import annotations
 
+import os
 import random
 import resource
 import shutil
@@ -64,11 +65,16 @@ def main(n: int = 10_000, jobs: int = 2, sample: int = 20) -> None:
             (folder / f"group{g:02d}").mkdir(parents=True)
         generate(folder, n)
         report = Path(tmp) / "report.json"
+        load = os.getloadavg()[0]
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
         done = subprocess.run([SCRIPT, "evaluate", str(folder), "--format", "json", "--output",
                                str(report), "--jobs", str(jobs)], capture_output=True)
         batch_s = time.perf_counter() - start
-        peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        peak_mb = after.ru_maxrss / 1024
+        # CPU time of the run and its workers: steadier than wall time on a shared machine.
+        cpu_s = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
         if done.returncode not in (0, 1):
             raise SystemExit(done.stderr.decode()[:2000])
         files = sorted(folder.rglob("*.yaml"))[:sample]
@@ -78,7 +84,8 @@ def main(n: int = 10_000, jobs: int = 2, sample: int = 20) -> None:
                            capture_output=True, check=False)
         per_file_s = (time.perf_counter() - start) / len(files)
     print(f"batch: {n} tasks in {batch_s:.2f} s with --jobs {jobs}: {n / batch_s:.0f} tasks/s "
-          f"(exit code {done.returncode}, report {report.name})")
+          f"(exit code {done.returncode}, report {report.name}); CPU time of all its processes "
+          f"{cpu_s:.2f} s = {cpu_s / n * 1000:.2f} ms per task; load average before {load:.2f}")
     print(f"per-file loop: {per_file_s * 1000:.0f} ms per file over a sample of {len(files)}: "
           f"{1 / per_file_s:.2f} tasks/s")
     print(f"speed-up of the batch over the per-file loop: {per_file_s * n / batch_s:.0f}x")

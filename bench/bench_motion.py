@@ -14,10 +14,16 @@ Timed, in one run, each in a fresh subprocess so that its peak memory is its own
 
 * **end to end**: :func:`ergofatigue.motion.evaluate_recording` of the task (parse, check time
   stamps, Savitzky–Golay derivatives, inverse dynamics, capacity of 4 muscle groups × 5 members,
-  reports): wall time, CPU time of the process, peak resident memory (``ru_maxrss``).
-* **phases**, in-process: parse; derivatives of the five joints; inverse dynamics of all frames;
-  the capacity scan (:func:`ergofatigue.fatigue.capacity_history_nm`, frame by frame) of the
-  weakest member's shoulder flexors.
+  reports): wall time, CPU time of the process (user + system, all threads), peak resident
+  memory (``ru_maxrss``). The parse and the per-chunk inverse dynamics run on worker threads
+  (:data:`ergofatigue.motion.MAX_WORKERS`, at most the CPUs available): CPU time above wall
+  time is the second core at work.
+* **phases**, in-process, each with its wall and CPU time: the parse (worker threads, as in
+  the evaluation); on one thread, derivatives of the five joints, inverse dynamics of all
+  frames (:func:`ergofatigue.arm.inverse_dynamics`, the 3.5 kg and the drill force throughout)
+  and the capacity scan (:func:`ergofatigue.fatigue.capacity_history_nm`, frame by frame) of
+  the weakest member's shoulder flexors. They show where the work is; they do not add up to the
+  end-to-end wall time, which runs part of them side by side.
 * **solve_ivp** (RK45, rtol 1e-8, atol 1e-10 N·m), run piecewise on every constant-load frame
   of the same load history (the weakest member's shoulder flexors, switch mode) over the first
   ``--ivp-minutes`` minutes, timed and extrapolated linearly to the whole recording (its cost is
@@ -108,13 +114,16 @@ sys.path.insert(0, {root!r})
 from ergofatigue import motion
 from ergofatigue.task import load_task
 task = load_task({task!r})
-wall, cpu = time.perf_counter(), time.process_time()
+before = resource.getrusage(resource.RUSAGE_SELF)
+wall = time.perf_counter()
 evaluation = motion.evaluate_recording(task, {task!r})
-wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
-rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+wall = time.perf_counter() - wall
+after = resource.getrusage(resource.RUSAGE_SELF)
+user, system = after.ru_utime - before.ru_utime, after.ru_stime - before.ru_stime
 weakest = evaluation.result.members[0]
-print(json.dumps(dict(wall=wall, cpu=cpu, rss=rss, frames=evaluation.result.frames,
-                      failure=weakest.failure_time_s)))
+print(json.dumps(dict(wall=wall, cpu=user + system, user=user, system=system,
+                      rss=after.ru_maxrss * 1024, frames=evaluation.result.frames,
+                      failure=weakest.failure_time_s, workers=motion._workers())))
 """
 
 
@@ -131,40 +140,52 @@ def phases(task_path: Path) -> dict:
     from ergofatigue.task import load_task
 
     task = load_task(task_path)
-    clock = {}
-    start = time.perf_counter()
-    recording = motion.read_recording(motion.motion_path(task_path, task.motion.file),
-                                      task.motion)
-    clock["parse"] = time.perf_counter() - start
+    clock = {}  # name: (wall, CPU) [s]
+
+    class timed:
+        def __init__(self, name):
+            self.name = name
+
+        def __enter__(self):
+            self.start = time.perf_counter(), time.process_time()
+
+        def __exit__(self, *exc):
+            clock[self.name] = (time.perf_counter() - self.start[0],
+                                time.process_time() - self.start[1])
+
+    with timed(f"parse ({motion._workers()} threads)"):
+        recording = motion.read_recording(motion.motion_path(task_path, task.motion.file),
+                                          task.motion)
     diff = motion.Differentiator.for_recording(recording.frames, recording.step_s,
                                                task.motion.smoothing.window_s,
                                                task.motion.smoothing.order)
-    start = time.perf_counter()
+    with timed("derivatives (1 thread)"):
+        rates = [diff.chunk(recording.angles_deg[j], 0, recording.frames,
+                            diff.edges(recording.angles_deg[j])) for j in motion.JOINTS]
+    # (N, 5) arrays for arm.inverse_dynamics, untimed (the evaluation never builds them).
     q = np.column_stack([recording.angles_deg[j] for j in motion.JOINTS])
-    qd, qdd = np.empty_like(q), np.empty_like(q)
-    for k, j in enumerate(motion.JOINTS):
-        qd[:, k], qdd[:, k] = diff.chunk(recording.angles_deg[j], 0, recording.frames,
-                                         diff.edges(recording.angles_deg[j]))
-    clock["derivatives"] = time.perf_counter() - start
+    qd = np.column_stack([rate[0] for rate in rates])
+    qdd = np.column_stack([rate[1] for rate in rates])
+    del rates
     segments = arm_segments(task.worker.mass_kg, task.worker.height_m)
     q, qd, qdd = (arm.dh_angles_rad(v) for v in (q, qd, qdd))
-    start = time.perf_counter()
-    tau = arm.inverse_dynamics(q, qd, qdd, segments,
-                               tool_distance_m=pipeline.task_tool_distance_m(task),
-                               held_mass_kg=3.5, force_along_forearm_n=24.525)
-    clock["inverse dynamics (held 3.5 kg + drill force throughout)"] = (
-        time.perf_counter() - start)
+    with timed("inverse dynamics (1 thread; 3.5 kg + drill force throughout)"):
+        tau = arm.inverse_dynamics(q, qd, qdd, segments,
+                                   tool_distance_m=pipeline.task_tool_distance_m(task),
+                                   held_mass_kg=3.5, force_along_forearm_n=24.525)
     del q, qd, qdd
     load = np.maximum(-tau[:, 0], 0.0)  # shoulder flexion (DH sign: flexion negative)
     load[load <= task.motion.rest_below_nm] = 0.0
     del tau
     dt = np.append(np.diff(recording.time_s), 0.0)
     strength = 75.620 - 2.0 * 17.476
-    start = time.perf_counter()
-    capacity = fatigue.capacity_history_nm(dt, load, strength)
-    clock["capacity scan, 1 group x 1 member, frame by frame"] = time.perf_counter() - start
+    with timed(SCAN):
+        capacity = fatigue.capacity_history_nm(dt, load, strength)
     return dict(clock=clock, load=load, dt=dt, strength=strength, capacity=capacity,
                 frames=recording.frames)
+
+
+SCAN = "capacity scan, 1 group x 1 member, frame by frame"
 
 
 def ivp_reference(load, dt, strength, frames: int) -> tuple[float, float]:
@@ -217,19 +238,20 @@ def main() -> None:
     e2e = end_to_end(task)
     fails = ("never fails" if e2e["failure"] is None
              else f"fails at {e2e['failure']:.1f} s")
-    print(f"end to end   wall {e2e['wall']:6.2f} s   CPU {e2e['cpu']:6.2f} s   peak RSS "
-          f"{e2e['rss'] / 1e6:6.0f} MB   ({e2e['frames']:,} frames; the weakest member {fails})"
-          "   targets: <= 3 s, <= 1000 MB")
+    print(f"end to end   wall {e2e['wall']:6.2f} s   CPU {e2e['cpu']:6.2f} s (user "
+          f"{e2e['user']:.2f}, system {e2e['system']:.2f}; {e2e['workers']} worker threads)   "
+          f"peak RSS {e2e['rss'] / 1e6:6.0f} MB   ({e2e['frames']:,} frames; the weakest "
+          f"member {fails})   targets: <= 3 s, <= 1000 MB")
 
     measured = phases(task)
-    for name, seconds in measured["clock"].items():
-        print(f"  phase {name:55s} {seconds:6.2f} s wall")
+    for name, (seconds, cpu) in measured["clock"].items():
+        print(f"  phase {name:62s} {seconds:6.2f} s wall {cpu:6.2f} s CPU")
 
     prefix = min(measured["frames"], round(args.ivp_minutes * 60.0 * args.rate))
     per_frame, worst = ivp_reference(measured["load"], measured["dt"], measured["strength"],
                                      prefix)
     ivp_total = per_frame * measured["frames"]
-    scan = measured["clock"]["capacity scan, 1 group x 1 member, frame by frame"]
+    scan = measured["clock"][SCAN][0]
     print(f"solve_ivp    RK45 rtol 1e-8 piecewise over the first {prefix:,} frames "
           f"({args.ivp_minutes:g} min): {per_frame * 1e6:.0f} µs per frame, extrapolated "
           f"{ivp_total:,.0f} s for {measured['frames']:,} frames")

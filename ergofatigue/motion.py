@@ -316,12 +316,13 @@ def read_recording(path: str | Path, spec: Motion, *, loads_columns: tuple[str, 
                 raise _problem(path, layout.header_line, name, "no such column (named in "
                                f"motion.load_columns); the file has: {_names(layout)}")
         index = [layout.names.index(name) for name in wanted]
-        blocks = list(_data_blocks(stream, layout, str(path), index))
-    # One contiguous row per column (the blocks are already by column: plain copies), the
-    # blocks freed once copied: the recording is in memory at most twice, briefly.
-    table = np.concatenate(blocks, axis=1) if blocks else np.empty((len(index), 0))
-    blocks.clear()
-    values = list(table)
+        try:
+            data_bytes = os.fstat(stream.fileno()).st_size - layout.data_offset
+        except OSError:  # not a regular file: the table grows as it must
+            data_bytes = 0
+        table = _collect(_data_blocks(stream, layout, str(path), index), len(index),
+                         data_bytes)
+    values = list(table)  # one contiguous row per column
     frames = values[0].size
     if layout.rows is not None and layout.rows != frames:
         raise _problem(path, layout.rows_line, "nRows", f"the header says {layout.rows} rows "
@@ -423,9 +424,35 @@ def _check_range(angle_deg: np.ndarray, joint: str, column: str, path: str,
                        "mapping, motion.negate and the angle unit)")
 
 
-def _data_blocks(stream, layout: _Layout, path: str, index: list[int]) -> Iterator[np.ndarray]:
+def _collect(blocks: Iterator[tuple[np.ndarray, int]], columns: int,
+             data_bytes: int) -> np.ndarray:
+    """The (columns, rows) arrays of the blocks side by side: a (columns, N) array.
+
+    Each block is copied in as it arrives (on the calling thread, which otherwise waits for
+    the parse workers) and then freed, so the recording is in memory once, not in a list of
+    blocks and then again concatenated. Room for the rows is estimated from the file's size
+    and the bytes per row so far (5 % more), and grown (copied, at least doubled) when short;
+    rows never written cost no memory (the OS gives a large array its pages on first use).
+    """
+    table = np.empty((columns, 0))
+    rows = parsed_bytes = 0
+    for values, size in blocks:
+        n = values.shape[1]
+        if rows + n > table.shape[1]:
+            estimate = int((rows + n) / (parsed_bytes + size) * data_bytes * 1.05) + 1_024
+            larger = np.empty((columns, max(estimate, 2 * table.shape[1], rows + n)))
+            larger[:, :rows] = table[:, :rows]
+            table = larger
+        table[:, rows:rows + n] = values
+        rows, parsed_bytes = rows + n, parsed_bytes + size
+    return table[:, :rows]
+
+
+def _data_blocks(stream, layout: _Layout, path: str,
+                 index: list[int]) -> Iterator[tuple[np.ndarray, int]]:
     """The wanted columns of the data rows, block by block (READ_BYTES at a time), each as a
-    (columns, rows) array. Blocks are parsed on worker threads (:func:`_ordered`), in order."""
+    (columns, rows) array with the block's size in bytes. Blocks are parsed on worker threads
+    (:func:`_ordered`), in order."""
     ncols = len(layout.names)
     every = index == list(range(ncols))
 
@@ -450,7 +477,7 @@ def _data_blocks(stream, layout: _Layout, path: str, index: list[int]) -> Iterat
                 raise _problem(path, line, "", f"the recording has more than {MAX_FRAMES} "
                                "frames")
             line += values.shape[1]  # the parsers make one row of every line of the block
-            yield values
+            yield values, len(block)
 
 
 def _raw_blocks(stream) -> Iterator[bytes]:
@@ -557,7 +584,9 @@ def _tokens_fast(b: np.ndarray, ncols: int, whitespace: bool):
     None when the block is not plain decimal numbers in rows of ``ncols`` fields (then the
     per-line parser decides). Byte comparisons and counts are cheap; each np.flatnonzero and
     each gather costs ~1 ns per byte or ~7 ns per element, so they are kept few."""
-    others = np.count_nonzero((b - np.uint8(48)) > 9)  # bytes that are not digits
+    # Bytes that are not digits. (Two plain comparisons: numpy took 4x longer for the
+    # single wrapped one, (b − 48) > 9.)
+    others = np.count_nonzero(b < 48) + np.count_nonzero(b > 57)
     dots = np.flatnonzero(b == 46)
     minus = int(np.count_nonzero(b == 45))
     newline = b == 10
@@ -584,7 +613,9 @@ def _tokens_fast(b: np.ndarray, ncols: int, whitespace: bool):
         if np.any(starts[ncols::ncols] < lines[:-1]) or np.any(ends[ncols - 1::ncols] > lines):
             return None
     else:
-        ends = np.flatnonzero((b == 44) | newline)  # separators: a token ends at each
+        separator = b == 44
+        separator |= newline
+        ends = np.flatnonzero(separator)  # a token ends at each separator
         if ends.size + dots.size + minus != others:
             return None  # \r, spaces, letters, '+', 'e': the per-line parser handles them
         # ncols separators per row, every ncols-th a newline, and no other newline: each row
@@ -607,7 +638,8 @@ def _values_fast(b: np.ndarray, ncols: int, starts, ends, dots, minus) -> np.nda
         return None  # a '-' that does not start its token
     if dots.size == count and np.all(dots >= starts) and np.all(dots < ends):
         dot = dots
-        fraction = ends - dots - 1
+        fraction = ends - dots
+        fraction -= 1
     else:
         owner = np.searchsorted(ends, dots)
         if owner.size and (np.any(owner >= count) or np.any(np.diff(owner) == 0)
@@ -617,8 +649,9 @@ def _values_fast(b: np.ndarray, ncols: int, starts, ends, dots, minus) -> np.nda
         dot[owner] = dots
         fraction = np.zeros(count, dtype=np.intp)
         fraction[owner] = ends[owner] - dots - 1
-    integer = dot - starts - negative
-    if np.any(integer + fraction < 1):
+    integer = dot - starts
+    integer -= negative
+    if count and (integer + fraction).min() < 1:
         return None  # '-', '.' or '-.' alone
     widest_integer, widest_fraction = int(integer.max()), int(fraction.max())
     if widest_integer > 16 or widest_fraction > 16:

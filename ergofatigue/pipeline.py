@@ -492,8 +492,8 @@ def _spreaders(pop: LoadedPopulation):
 def _rows(columns: dict[str, list]) -> list[dict]:
     """Row dicts from equal-length columns."""
     keys = list(columns)
-    return [dict(zip(keys, values, strict=True)) for values in zip(*columns.values(),
-                                                                   strict=True)]
+    return [dict(zip(keys, values, strict=False)) for values in zip(*columns.values(),
+                                                                    strict=True)]
 
 
 def _flat(values: np.ndarray) -> list:

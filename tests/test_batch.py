@@ -235,3 +235,19 @@ def test_a_folder_gives_each_file_the_result_it_has_alone():
         (alone,) = iter_outcomes([path])
         assert outcome.checked == alone.checked
         assert outcome.report_text == alone.report_text, path
+
+
+def test_folders_expand_to_their_yaml_files_in_path_order(tmp_path):
+    """Every *.yaml / *.yml below a folder, sorted; links to files count, links to folders are
+    not followed (no loops), dangling links and other suffixes are skipped."""
+    from ergofatigue.batch import task_files
+
+    _folder(tmp_path, **{"b/2.yml": "", "b/1.yaml": "", "a.yaml": "", "c/d/e.yaml": "",
+                         ".hidden/h.yaml": "", "notes.txt": "", "x.yaml.bak": "", ".yaml": ""})
+    (tmp_path / "link.yaml").symlink_to(tmp_path / "a.yaml")
+    (tmp_path / "dangling.yaml").symlink_to(tmp_path / "missing.yaml")
+    (tmp_path / "c" / "loop").symlink_to(tmp_path)
+    found = [p.relative_to(tmp_path).as_posix() for p in task_files([tmp_path])]
+    assert found == [".hidden/h.yaml", "a.yaml", "b/1.yaml", "b/2.yml", "c/d/e.yaml",
+                     "link.yaml"]
+    assert list(task_files([tmp_path / "notes.txt"])) == [tmp_path / "notes.txt"]  # as given
