@@ -96,6 +96,10 @@ def _print_problems(problems: list[Problem]) -> None:
         print(problem, file=sys.stderr)
 
 
+class _ReaderLeft(Exception):
+    """stdout's reader left mid-report (``ergofatigue ... | head``): end quietly, code 0."""
+
+
 def _broken_pipe() -> None:
     raise BrokenPipeError  # handled in main(): `ergofatigue ... | head` ends quietly, code 0
 
@@ -204,8 +208,12 @@ def _stream_json(outcomes, checked: list, output: Path | None) -> None:
         stream.write("\n")
 
     if output is None:
-        write(sys.stdout)
-        sys.stdout.flush()
+        try:
+            write(sys.stdout)
+            sys.stdout.flush()
+        except BrokenPipeError:
+            # Not an OSError from here on: click would turn it into exit code 1.
+            raise _ReaderLeft from None
     else:
         from .output import open_atomic
 
@@ -601,7 +609,7 @@ def main(argv: list[str] | None = None) -> int:
     except (typer.Abort, KeyboardInterrupt):
         print("ergofatigue: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
+    except (BrokenPipeError, _ReaderLeft):
         # `ergofatigue ... | head`: the reader left; end quietly (and silence the final flush).
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
