@@ -6,7 +6,6 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from statistics import NormalDist
 
 import numpy as np
 
@@ -24,7 +23,7 @@ from .results import (
     bounded,
 )
 from .strength import strength_at_posture
-from .task import Criterion, Loads, Posture, Task
+from .task import STANDARD_NORMAL, Criterion, Loads, Posture, Task
 
 #: Torques smaller than this [N·m] count as "not loaded" (rounding noise of inverse dynamics).
 _UNLOADED_NM = 1e-9
@@ -185,7 +184,7 @@ def member_percentiles(task: Task) -> tuple[np.ndarray, np.ndarray]:
     z = np.array(task.population.z_scores())
     if task.population.percentiles is not None:
         return z, np.array(task.population.percentiles)
-    return z, np.array([NormalDist().cdf(v) * 100.0 for v in z])
+    return z, np.array([STANDARD_NORMAL.cdf(v) * 100.0 for v in z])
 
 
 @dataclass(frozen=True)
@@ -342,7 +341,7 @@ def evaluate_many(items: Sequence[tuple[Task, str]]) -> list[TaskResult | TaskFi
             judged = []
             for c in task.criteria:
                 p = c.percentile or 50.0
-                z = NormalDist().inv_cdf(p / 100.0)
+                z = STANDARD_NORMAL.inv_cdf(p / 100.0)
                 same = np.flatnonzero((pop.percentile == p) & (pop.z == z))
                 judged.append(int(same[0]) if same.size else
                               population_at(pop.joints, [z], [p], path))
@@ -540,10 +539,10 @@ def duty_cycle_grid(task: Task, works_s, rests_s, *, z: float | None = None,
     """
     pop = loaded_population(task, path)
     if percentile is not None:
-        z = NormalDist().inv_cdf(percentile / 100.0)
+        z = STANDARD_NORMAL.inv_cdf(percentile / 100.0)
     if z is None:
         z = float(pop.z.min())
-    member_percentile = NormalDist().cdf(z) * 100.0 if percentile is None else percentile
+    member_percentile = STANDARD_NORMAL.cdf(z) * 100.0 if percentile is None else percentile
     member = population_at(pop.joints, [z], [member_percentile], path)
     load, strength = member.load_nm[0], member.strength_nm[0]
     works = np.asarray(works_s, dtype=float)

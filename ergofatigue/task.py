@@ -32,6 +32,9 @@ from .fatigue import K_PER_MIN, R_PER_MIN, RECOVERY_TARGET, FatigueIndexVariant,
 from .joints import JOINT_LIMITS_DEG, ActionName, JointName
 from .strength import StrengthSurface, surface_problems
 
+#: Φ and Φ⁻¹ of population percentiles (one instance: they are called per member).
+STANDARD_NORMAL = NormalDist()
+
 #: Names of the variants a task file can choose. They are defined here, at the boundary, so that
 #: reading a task does not import the modules that implement them (start-up time).
 EnduranceModelName = Literal["ma", "frey_law_avin", "xia_frey_law", "xia_frey_law_r",
@@ -109,7 +112,7 @@ class Population(_Model):
     def z_scores(self) -> tuple[float, ...]:
         """z of each member; a percentile P maps to z = Φ⁻¹(P / 100)."""
         if self.percentiles is not None:
-            return tuple(NormalDist().inv_cdf(p / 100.0) for p in self.percentiles)
+            return tuple(STANDARD_NORMAL.inv_cdf(p / 100.0) for p in self.percentiles)
         return self.z if self.z is not None else DEFAULT_Z
 
 
@@ -1262,11 +1265,11 @@ def _problems(path: str, data: Any, key_lines, error: ValidationError) -> list[P
 
 def _impossible_strengths(task: Task, path: str, data: Any, key_lines) -> list[Problem]:
     """Strengths mean + z·SD ≤ 0 for a member of the population or of a criterion."""
-    members = [(z, NormalDist().cdf(z) * 100.0) for z in task.population.z_scores()]
+    members = [(z, STANDARD_NORMAL.cdf(z) * 100.0) for z in task.population.z_scores()]
     if task.population.percentiles is not None:
         members = list(zip(task.population.z_scores(), task.population.percentiles,
                            strict=True))
-    members += [(NormalDist().inv_cdf(c.percentile / 100.0), c.percentile)
+    members += [(STANDARD_NORMAL.inv_cdf(c.percentile / 100.0), c.percentile)
                 for c in task.criteria if c.percentile is not None]
     problems = []
     for action, strength in task.strength.items():
