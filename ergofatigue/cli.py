@@ -20,11 +20,12 @@ from .errors import ErgofatigueError, Problem, TaskFileError
 
 EXIT_OK, EXIT_CRITERIA, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
-app = typer.Typer(
+_APP_SETTINGS = dict(
     add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
     rich_markup_mode=None,
     help="Muscle fatigue and work–rest scheduling with the model of Ma et al.",
 )
+app = typer.Typer(**_APP_SETTINGS)
 
 
 class Format(str, enum.Enum):
@@ -585,11 +586,30 @@ def _click_exceptions():
     return exceptions
 
 
+def _app_for(argv: list[str]) -> typer.Typer:
+    """:data:`app`, or when ``argv`` names a command, an app of that command alone.
+
+    Typer builds the click parser of every registered command on each run (~20 ms for all
+    of them, a tenth of a run's own start-up cost); the one asked for is enough. Anything
+    else (``--help``, no command, a misspelt one) gets the whole app and its messages.
+    """
+    name = next((a for a in argv if not a.startswith("-")), None)
+    chosen = [info for info in app.registered_commands
+              if (info.name or info.callback.__name__.replace("_", "-")) == name]
+    if not chosen:
+        return app
+    single = typer.Typer(**_APP_SETTINGS)
+    single.registered_callback = app.registered_callback
+    single.registered_commands = chosen
+    return single
+
+
 def main(argv: list[str] | None = None) -> int:
     """Console-script entry point: maps every failure to an exit code and one-line messages."""
     click = _click_exceptions()
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        code = app(args=argv, standalone_mode=False, prog_name="ergofatigue")
+        code = _app_for(argv)(args=argv, standalone_mode=False, prog_name="ergofatigue")
         return int(code or 0)
     except typer.Exit as exit_:
         return exit_.exit_code
