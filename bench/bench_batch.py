@@ -19,7 +19,10 @@ import tempfile
 import time
 from pathlib import Path
 
-SCRIPT = shutil.which("ergofatigue") or str(Path(sys.executable).with_name("ergofatigue"))
+# The console script of this interpreter's install, as the tests run it; PATH may hold a
+# wrapper instead (pyenv's shims add ~100 ms of shell to every start).
+_BESIDE = Path(sys.executable).with_name("ergofatigue")
+SCRIPT = str(_BESIDE) if _BESIDE.exists() else shutil.which("ergofatigue") or "ergofatigue"
 
 TEMPLATE = """\
 name: generated task {i}

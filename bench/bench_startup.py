@@ -16,7 +16,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 FLOOR = [sys.executable, "-c", "import numpy, yaml, typer; from pydantic import BaseModel; "
          "from rich.console import Console; from rich.table import Table"]
-SCRIPT = shutil.which("ergofatigue") or str(Path(sys.executable).with_name("ergofatigue"))
+# The console script of this interpreter's install, as the tests run it; PATH may hold a
+# wrapper instead (pyenv's shims add ~100 ms of shell to every start).
+_BESIDE = Path(sys.executable).with_name("ergofatigue")
+SCRIPT = str(_BESIDE) if _BESIDE.exists() else shutil.which("ergofatigue") or "ergofatigue"
 EVALUATE = [SCRIPT, "evaluate", str(ROOT / "tasks" / "drilling-3.5kg.yaml")]
 
 

@@ -16,7 +16,9 @@ from .task import Cycle, ModelParameters
 
 
 class _Result(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # Built on first use: a run of one command needs a few of these models, not all of them
+    # (start-up time). Forward references (TaskResult -> CapabilityResult) resolve then too.
+    model_config = ConfigDict(extra="forbid", frozen=True, defer_build=True)
 
 
 def bounded(value: float) -> float | None:
@@ -517,6 +519,3 @@ class MotionResult(_Result):
     rows: list[MotionRow]
     members: list[MotionMember]
     summary_load: str = "peak"  # the task's regular rows hold each group's peak load
-
-
-TaskResult.model_rebuild()
