@@ -16,7 +16,7 @@ from pathlib import Path
 from . import __version__
 from .errors import Problem, TaskFileError
 from .pipeline import evaluate_many
-from .results import ProblemRecord, Report, TaskResult, task_report_text
+from .results import ProblemRecord, Report, TaskResult, task_report_json
 from .task import load_task
 
 TASK_SUFFIXES = (".yaml", ".yml")
@@ -58,17 +58,17 @@ class Checked:
 class Outcome:
     """One file of a batch: :attr:`checked`, and the task's result (``None`` for a bad file).
 
-    The result is held as a :class:`TaskResult` or as its JSON text (as a report lists it,
-    :func:`~ergofatigue.results.task_report_text`), and converted on demand. Between processes
-    it travels as that text: a task's result is some 60 pydantic objects, which pickle about
-    3× slower than they dump to JSON, and a JSON report only needs the text.
+    The result is held as a :class:`TaskResult` or as its JSON (as a report lists it,
+    :func:`~ergofatigue.results.task_report_json`), and converted on demand. Between processes
+    it travels as that JSON: a task's result is some 60 pydantic objects, which pickle about
+    3× slower than they dump to JSON, and a JSON report only needs the bytes.
     """
 
     __slots__ = ("_json", "_result", "checked")
 
     def __init__(self, checked: Checked, result: TaskResult | None = None,
-                 report_text: str | None = None):
-        self.checked, self._result, self._json = checked, result, report_text
+                 report_json: bytes | None = None):
+        self.checked, self._result, self._json = checked, result, report_json
 
     @classmethod
     def of(cls, path: Path, result: TaskResult | list[Problem]) -> Outcome:
@@ -84,14 +84,14 @@ class Outcome:
         return self._result
 
     @property
-    def report_text(self) -> str | None:
-        """The result as a JSON report lists it; ``None`` for a bad file."""
+    def report_json(self) -> bytes | None:
+        """The result as a JSON report lists it (UTF-8); ``None`` for a bad file."""
         if self._json is None and self._result is not None:
-            self._json = task_report_text(self._result, __version__)
+            self._json = task_report_json(self._result, __version__)
         return self._json
 
     def __reduce__(self):
-        return Outcome, (self.checked, None, self.report_text)
+        return Outcome, (self.checked, None, self.report_json)
 
 
 def evaluate_chunk(paths: list[Path]) -> list[Outcome]:

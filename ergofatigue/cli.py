@@ -203,22 +203,23 @@ def _stream_json(outcomes, checked: list, output: Path | None) -> None:
     from .results import write_report_json
 
     def write(stream) -> None:
-        texts = (o.report_text for o in outcomes if o.report_text is not None)
-        write_report_json(stream, __version__, texts,
+        jsons = (o.report_json for o in outcomes if o.report_json is not None)
+        write_report_json(stream, __version__, jsons,
                           lambda: problem_records(p for c in checked for p in c.problems))
-        stream.write("\n")
+        stream.write(b"\n")
 
     if output is None:
         try:
-            write(sys.stdout)
             sys.stdout.flush()
+            write(sys.stdout.buffer)
+            sys.stdout.buffer.flush()
         except BrokenPipeError:
             # Not an OSError from here on: click would turn it into exit code 1.
             raise _ReaderLeft from None
     else:
         from .output import open_atomic
 
-        with open_atomic(output) as stream:
+        with open_atomic(output, binary=True) as stream:
             write(stream)
 
 

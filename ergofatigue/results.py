@@ -191,44 +191,45 @@ _NO_TASKS = '"tasks": []'
 
 
 @functools.lru_cache(maxsize=4)
-def _report_frame(version: str) -> tuple[str, str]:
+def _report_frame(version: str) -> tuple[bytes, bytes]:
     """The JSON (indent=2) of a report without tasks or errors, split where the task list is."""
     head, tail = Report(version=version, tasks=[]).model_dump_json(indent=2).split(_NO_TASKS)
-    return head + '"tasks": [', tail
+    return (head + '"tasks": [').encode(), tail.encode()
 
 
-def task_report_text(result: TaskResult, version: str) -> str:
-    """``result`` as a report's JSON (indent=2) lists it: indented to the depth of the task
-    list. It is cut out of pydantic's dump of a one-task report, so that writing a report
+def task_report_json(result: TaskResult, version: str) -> bytes:
+    """``result`` as a report's JSON (indent=2, UTF-8) lists it: indented to the depth of the
+    task list. It is cut out of pydantic's dump of a one-task report, so that writing a report
     task by task (:func:`write_report_json`) needs no re-indenting."""
-    text = Report(version=version, tasks=[result]).model_dump_json(indent=2)
+    text = Report(version=version, tasks=[result]).model_dump_json(indent=2).encode()
     head, tail = _report_frame(version)
-    opening, closing = head + "\n", "\n  ]" + tail
+    opening, closing = head + b"\n", b"\n  ]" + tail
     if not (text.startswith(opening) and text.endswith(closing)):  # pragma: no cover
         raise AssertionError("pydantic's JSON layout of a report changed")
     return text[len(opening):len(text) - len(closing)]
 
 
-def write_report_json(stream, version: str, task_texts: Iterable[str],
+def write_report_json(stream, version: str, task_jsons: Iterable[bytes],
                       errors: Callable[[], list[ProblemRecord]]) -> None:
-    """Write ``Report(...).model_dump_json(indent=2)`` to ``stream`` one task at a time.
+    """Write ``Report(...).model_dump_json(indent=2)``, UTF-8, to the binary ``stream`` one
+    task at a time.
 
-    ``task_texts`` are the tasks' :func:`task_report_text`; ``errors()`` is called after the
+    ``task_jsons`` are the tasks' :func:`task_report_json`; ``errors()`` is called after the
     last task. A report of a large library is then never held in memory whole. The frame
     around the tasks is pydantic's own output for an empty report, so the bytes are those of
     :meth:`Report.model_dump_json` (tests/test_batch.py compares them).
     """
     head, _ = _report_frame(version)
     stream.write(head)
-    separator = "\n"
-    for text in task_texts:
+    separator = b"\n"
+    for text in task_jsons:
         stream.write(separator + text)
-        separator = ",\n"
-    if separator != "\n":  # at least one task: the list's closing bracket on its own line
-        stream.write("\n  ")
+        separator = b",\n"
+    if separator != b"\n":  # at least one task: the list's closing bracket on its own line
+        stream.write(b"\n  ")
     _, tail = Report(version=version, tasks=[], errors=errors()).model_dump_json(
         indent=2).split(_NO_TASKS)
-    stream.write("]" + tail)
+    stream.write(b"]" + tail.encode())
 
 
 # --------------------------------------------------------------------------- model comparison

@@ -120,13 +120,13 @@ def test_batch_formats_cover_every_task(cli, fmt):
 def _report_text(report: Report) -> str:
     import io
 
-    from ergofatigue.results import task_report_text, write_report_json
+    from ergofatigue.results import task_report_json, write_report_json
 
-    stream = io.StringIO()
+    stream = io.BytesIO()
     write_report_json(stream, report.version,
-                      (task_report_text(t, report.version) for t in report.tasks),
+                      (task_report_json(t, report.version) for t in report.tasks),
                       lambda: report.errors)
-    return stream.getvalue()
+    return stream.getvalue().decode()
 
 
 @pytest.mark.parametrize("names", [[], ["2.yaml"], ["1.yaml"], ["1.yaml", "2.yaml", "3.yaml"]])
@@ -154,7 +154,7 @@ def test_several_processes_give_the_outcomes_of_one(tmp_path, monkeypatch):
     one = list(batch.iter_outcomes([tmp_path], jobs=1))
     two = list(batch.iter_outcomes([tmp_path], jobs=2))
     assert [o.checked for o in one] == [o.checked for o in two]
-    assert [o.report_text for o in one] == [o.report_text for o in two]
+    assert [o.report_json for o in one] == [o.report_json for o in two]
     assert [o.result for o in one] == [o.result for o in two]
     assert sum(bool(o.checked.problems) for o in two) == 1
     assert sum(bool(o.checked.unmet) for o in two) == 1
@@ -234,7 +234,7 @@ def test_a_folder_gives_each_file_the_result_it_has_alone():
     for outcome, path in zip(together, files, strict=True):
         (alone,) = iter_outcomes([path])
         assert outcome.checked == alone.checked
-        assert outcome.report_text == alone.report_text, path
+        assert outcome.report_json == alone.report_json, path
 
 
 def test_folders_expand_to_their_yaml_files_in_path_order(tmp_path):
