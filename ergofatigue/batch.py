@@ -25,12 +25,17 @@ TASK_SUFFIXES = (".yaml", ".yml")
 def task_files(paths: Iterable[str | Path]) -> Iterator[Path]:
     """Files as given; folders expanded to every ``*.yaml``/``*.yml`` file below them (links
     to files included, links to folders not followed), sorted by path."""
+    return map(Path, _task_file_names(paths))
+
+
+def _task_file_names(paths: Iterable[str | Path]) -> Iterator[str]:
+    # Names, not Path objects, inside a batch: 10 000 Paths cost ~0.1 s to build and again to
+    # send to and from every worker.
     for path in map(Path, paths):
         if path.is_dir():
-            found = sorted(_yaml_files_below(str(path)), key=lambda p: p.replace(os.sep, "/"))
-            yield from map(Path, found)
+            yield from sorted(_yaml_files_below(str(path)), key=lambda p: p.replace(os.sep, "/"))
         else:
-            yield path
+            yield str(path)
 
 
 def _yaml_files_below(folder: str) -> Iterator[str]:
@@ -49,7 +54,7 @@ class Checked:
     """What a batch keeps of each file after its result is written: the JUnit test case and
     the exit code need no more."""
 
-    path: Path
+    path: str
     name: str  # the task's name; "" for a file that could not be evaluated
     unmet: tuple[str, ...]  # the messages of the acceptance criteria the task misses
     problems: tuple[Problem, ...]  # why the file could not be evaluated
@@ -71,7 +76,7 @@ class Outcome:
         self.checked, self._result, self._json = checked, result, report_json
 
     @classmethod
-    def of(cls, path: Path, result: TaskResult | list[Problem]) -> Outcome:
+    def of(cls, path: str, result: TaskResult | list[Problem]) -> Outcome:
         if isinstance(result, list):
             return cls(Checked(path, "", (), tuple(result)))
         unmet = tuple(c.message for c in result.criteria if not c.met)
@@ -94,13 +99,13 @@ class Outcome:
         return Outcome, (self.checked, None, self.report_json)
 
 
-def evaluate_chunk(paths: list[Path]) -> list[Outcome]:
+def evaluate_chunk(paths: list[str]) -> list[Outcome]:
     """Load several files, then evaluate the valid ones together (one vectorised pass)."""
     outcomes: list[TaskResult | list[Problem]] = []
     loaded, slots = [], []
     for path in paths:
         try:
-            loaded.append((load_task(path), str(path)))
+            loaded.append((load_task(path), path))
             slots.append(len(outcomes))
             outcomes.append([])
         except TaskFileError as error:
@@ -130,7 +135,7 @@ def iter_outcomes(
 
     ``progress(done, total)`` is called after each file when given.
     """
-    files = list(task_files(paths))
+    files = list(_task_file_names(paths))
     chunks = [files[i:i + CHUNK] for i in range(0, len(files), CHUNK)]
     done = 0
     for outcomes in _chunk_outcomes(chunks, jobs):
@@ -147,7 +152,7 @@ def _worker() -> None:
     gc.freeze()
 
 
-def _chunk_outcomes(chunks: list[list[Path]], jobs: int) -> Iterator[list[Outcome]]:
+def _chunk_outcomes(chunks: list[list[str]], jobs: int) -> Iterator[list[Outcome]]:
     if jobs <= 1 or len(chunks) < 2:
         yield from map(evaluate_chunk, chunks)
         return

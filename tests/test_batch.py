@@ -230,7 +230,7 @@ def test_a_folder_gives_each_file_the_result_it_has_alone():
 
     together = list(iter_outcomes([TASKS]))
     files = list(task_files([TASKS]))
-    assert [o.checked.path for o in together] == files and len(files) > 20
+    assert [o.checked.path for o in together] == list(map(str, files)) and len(files) > 20
     for outcome, path in zip(together, files, strict=True):
         (alone,) = iter_outcomes([path])
         assert outcome.checked == alone.checked
