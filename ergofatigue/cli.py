@@ -97,6 +97,19 @@ def _print_problems(problems: list[Problem]) -> None:
         print(problem, file=sys.stderr)
 
 
+class _TextSink:
+    """A binary stream's ``write``/``flush`` over a text stream (UTF-8)."""
+
+    def __init__(self, text_stream):
+        self._text = text_stream
+
+    def write(self, data: bytes) -> None:
+        self._text.write(data.decode("utf-8"))
+
+    def flush(self) -> None:
+        self._text.flush()
+
+
 class _ReaderLeft(Exception):
     """stdout's reader left mid-report (``ergofatigue ... | head``): end quietly, code 0."""
 
@@ -211,8 +224,10 @@ def _stream_json(outcomes, checked: list, output: Path | None) -> None:
     if output is None:
         try:
             sys.stdout.flush()
-            write(sys.stdout.buffer)
-            sys.stdout.buffer.flush()
+            # Bytes as they are; a text-only stdout (an embedding program's) gets them decoded.
+            binary = getattr(sys.stdout, "buffer", None) or _TextSink(sys.stdout)
+            write(binary)
+            binary.flush()
         except BrokenPipeError:
             # Not an OSError from here on: click would turn it into exit code 1.
             raise _ReaderLeft from None
@@ -594,7 +609,10 @@ def _app_for(argv: list[str]) -> typer.Typer:
     of them, a tenth of a run's own start-up cost); the one asked for is enough. Anything
     else (``--help``, no command, a misspelt one) gets the whole app and its messages.
     """
-    name = next((a for a in argv if not a.startswith("-")), None)
+    index = next((i for i, a in enumerate(argv) if not a.startswith("-")), None)
+    if index is None or "--help" in argv[:index]:
+        return app
+    name = argv[index]
     chosen = [info for info in app.registered_commands
               if (info.name or info.callback.__name__.replace("_", "-")) == name]
     if not chosen:

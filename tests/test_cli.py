@@ -104,3 +104,33 @@ def test_bad_file_gives_one_line_naming_file_field_and_reason(cli, tmp_path):
 def test_unknown_command_is_a_usage_error(cli):
     out = cli("evaluat", DRILL)
     assert out.returncode == 2 and b"Traceback" not in out.stderr
+
+
+def test_the_command_alone_is_built_but_help_lists_every_command(cli):
+    """main() builds only the invoked command's parser (start-up); help and unknown commands
+    still see the whole app."""
+    from ergofatigue.cli import _app_for, app
+
+    assert _app_for(["evaluate", "x.yaml"]) is not app
+    assert [c.callback.__name__ for c in _app_for(["--debug", "schema"]).registered_commands] \
+        == ["schema"]
+    for argv in ([], ["--help"], ["--help", "evaluate"], ["evaluat"]):
+        assert _app_for(argv) is app
+    listing = cli("--help", "evaluate").stdout.decode()
+    assert all(name in listing for name in ("evaluate", "schedule", "optimize", "schema"))
+    misspelt = cli("evaluat", "x.yaml")
+    assert misspelt.returncode == 2 and b"Did you mean 'evaluate'" in misspelt.stderr
+
+
+def test_json_to_a_text_only_stdout(monkeypatch):
+    """An embedding program may give stdout as a text stream without a binary buffer."""
+    import contextlib
+    import io
+    import json
+
+    from ergofatigue.cli import main
+
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        code = main(["evaluate", str(TASKS / "drilling-3.5kg.yaml"), "--format", "json"])
+    assert code == 0 and len(json.loads(buffer.getvalue())["tasks"]) == 1
