@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import gc
 import os
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -99,8 +99,9 @@ class Outcome:
         return Outcome, (self.checked, None, self.report_json)
 
 
-def evaluate_chunk(paths: list[str]) -> list[Outcome]:
+def evaluate_chunk(paths: Sequence[str | Path]) -> list[Outcome]:
     """Load several files, then evaluate the valid ones together (one vectorised pass)."""
+    paths = [str(path) for path in paths]
     outcomes: list[TaskResult | list[Problem]] = []
     loaded, slots = [], []
     for path in paths:
