@@ -22,31 +22,61 @@ from .task import load_task
 TASK_SUFFIXES = (".yaml", ".yml")
 
 
-def task_files(paths: Iterable[str | Path]) -> Iterator[Path]:
+def task_files(paths: Iterable[str | Path],
+               unreadable: list[Problem] | None = None) -> Iterator[Path]:
     """Files as given; folders expanded to every ``*.yaml``/``*.yml`` file below them (links
-    to files included, links to folders not followed), sorted by path."""
-    return map(Path, _task_file_names(paths))
+    to files included, links to folders not followed), sorted by path.
+
+    A folder that cannot be listed is a problem appended to ``unreadable``; without that list
+    it raises :class:`TaskFileError`.
+    """
+    return map(Path, _task_file_names(paths, unreadable))
 
 
-def _task_file_names(paths: Iterable[str | Path]) -> Iterator[str]:
+def _task_file_names(paths: Iterable[str | Path],
+                     unreadable: list[Problem] | None = None) -> Iterator[str]:
     # Names, not Path objects, inside a batch: 10 000 Paths cost ~0.1 s to build and again to
     # send to and from every worker.
+    problems = [] if unreadable is None else unreadable
     for path in map(Path, paths):
         if path.is_dir():
-            yield from sorted(_yaml_files_below(str(path)), key=lambda p: p.replace(os.sep, "/"))
+            root = str(path)
+            # "." lists as "a.yaml", not "./a.yaml", as pathlib names them.
+            found = _yaml_files_below(root, "" if root == "." else root + os.sep, problems)
+            if unreadable is None and problems:
+                raise TaskFileError(problems)
+            yield from sorted(found, key=lambda p: p.replace(os.sep, "/"))
         else:
             yield str(path)
 
 
-def _yaml_files_below(folder: str) -> Iterator[str]:
+def _yaml_files_below(folder: str, prefix: str, unreadable: list[Problem]) -> list[str]:
+    """Task files below ``folder``, named ``prefix`` + their path in it."""
     # os.scandir, not Path.rglob: a library of thousands of files is listed ~5× faster (the
-    # directory entries say which are files without a stat each).
-    with os.scandir(folder) as entries:
-        for entry in entries:
-            if entry.is_dir(follow_symlinks=False):
-                yield from _yaml_files_below(entry.path)
-            elif os.path.splitext(entry.name)[1] in TASK_SUFFIXES and entry.is_file():
-                yield entry.path
+    # directory entries say which are files without a stat each), and a folder that cannot be
+    # read is reported instead of skipped in silence.
+    try:
+        with os.scandir(folder) as entries:
+            listed = list(entries)
+    except OSError as error:
+        unreadable.append(Problem(prefix.rstrip(os.sep) or folder, "",
+                                  f"cannot read the folder: {error.strerror or error}"))
+        return []
+    found = []
+    for entry in listed:
+        name = prefix + entry.name
+        if entry.is_dir(follow_symlinks=False):
+            found += _yaml_files_below(entry.path, name + os.sep, unreadable)
+        elif _suffix(entry.name) in TASK_SUFFIXES and entry.is_file():
+            found.append(name)
+    return found
+
+
+def _suffix(name: str) -> str:
+    """The suffix as :attr:`pathlib.PurePath.suffix` gives it ("" for ".yaml", ".yaml" for
+    "a.yaml" and "..yaml")."""
+    dot = name.rfind(".")
+    return name[dot:] if 0 < dot < len(name) - 1 else ""
 
 
 @dataclass(frozen=True)
@@ -136,15 +166,21 @@ def iter_outcomes(
 
     ``progress(done, total)`` is called after each file when given.
     """
-    files = list(_task_file_names(paths))
+    unreadable: list[Problem] = []
+    files = list(_task_file_names(paths, unreadable))
     chunks = [files[i:i + CHUNK] for i in range(0, len(files), CHUNK)]
-    done = 0
+    total = len(unreadable) + len(files)
+    for done, problem in enumerate(unreadable, start=1):
+        yield Outcome(Checked(problem.path, "", (), (problem,)))
+        if progress is not None:
+            progress(done, total)
+    done = len(unreadable)
     for outcomes in _chunk_outcomes(chunks, jobs):
         for outcome in outcomes:
             done += 1
             yield outcome
             if progress is not None:
-                progress(done, len(files))
+                progress(done, total)
 
 
 def _worker() -> None:

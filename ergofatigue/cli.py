@@ -177,15 +177,20 @@ def evaluate(
                                "section)")
     plotting = _check_plot(plot, plot_data)
     checked = []  # what is kept of each file once its result is written
-    with _progress() as progress:
-        outcomes = _printing_problems(
+    streaming = fmt is Format.json and not plotting
+    # A bar on the terminal that also shows the JSON being written would garble it.
+    with _progress(enabled=not (streaming and output is None and sys.stdout.isatty())
+                   ) as progress:
+        outcomes = _keeping_checked(
             iter_outcomes(paths, jobs=jobs or default_jobs(), progress=progress), checked)
-        streaming = fmt is Format.json and not plotting
         if streaming:
             # Written task by task: a large library's report is never held in memory whole.
             _stream_json(outcomes, checked, output)
         else:
             outcomes = list(outcomes)
+    # The problems after the files are read (and a streamed report is whole): stdout and
+    # stderr logged together still hold the report in one piece.
+    _print_problems([p for c in checked for p in c.problems])
     if not streaming:
         _emit_evaluation(fmt, outcomes, checked, output, plotting, plot, plot_data)
     if junit is not None:
@@ -202,11 +207,9 @@ def evaluate(
     raise typer.Exit(EXIT_CRITERIA if any(c.unmet for c in checked) else EXIT_OK)
 
 
-def _printing_problems(outcomes, checked: list):
-    """The outcomes, each file's problems printed to stderr as it comes and its
-    :class:`~ergofatigue.batch.Checked` appended to ``checked``."""
+def _keeping_checked(outcomes, checked: list):
+    """The outcomes, each one's :class:`~ergofatigue.batch.Checked` appended to ``checked``."""
     for outcome in outcomes:
-        _print_problems(outcome.checked.problems)
         checked.append(outcome.checked)
         yield outcome
 
@@ -259,13 +262,17 @@ class _progress:
 
     MIN_FILES = 50
 
+    def __init__(self, enabled: bool = True):
+        self._enabled = enabled
+
     def __enter__(self):
         self._bar = None
         return self
 
     def __call__(self, done: int, total: int) -> None:
         if self._bar is None:
-            if total < self.MIN_FILES or not sys.stderr.isatty() or os.environ.get("CI"):
+            if (not self._enabled or total < self.MIN_FILES or not sys.stderr.isatty()
+                    or os.environ.get("CI")):
                 return
             from rich.console import Console
             from rich.progress import Progress
@@ -564,13 +571,15 @@ def validate(
     from .batch import task_files
     from .task import load_task
 
+    unreadable: list[Problem] = []  # folders that cannot be listed count as bad entries
     problems, count = [], 0
-    for path in task_files(paths):
+    for path in task_files(paths, unreadable):
         count += 1
         try:
             load_task(path)
         except TaskFileError as error:
             problems.extend(error.problems)
+    problems, count = unreadable + problems, count + len(unreadable)
     _print_problems(problems)
     bad = len({p.path for p in problems})
     print(f"{count - bad} of {count} task files valid", file=sys.stderr)
@@ -626,9 +635,11 @@ def _app_for(argv: list[str]) -> typer.Typer:
 def main(argv: list[str] | None = None) -> int:
     """Console-script entry point: maps every failure to an exit code and one-line messages."""
     click = _click_exceptions()
-    argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        code = _app_for(argv)(args=argv, standalone_mode=False, prog_name="ergofatigue")
+        # args=None when run as the console script: click then expands globs, ~ and %VAR% in
+        # the arguments on Windows, where the shell does not.
+        chosen = _app_for(sys.argv[1:] if argv is None else list(argv))
+        code = chosen(args=argv, standalone_mode=False, prog_name="ergofatigue")
         return int(code or 0)
     except typer.Exit as exit_:
         return exit_.exit_code

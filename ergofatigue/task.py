@@ -752,7 +752,10 @@ def _quick_load(text: str, with_lines: bool = True) -> tuple[Any, dict[int, dict
     mapping_start, sequence_start = yaml.MappingStartEvent, yaml.SequenceStartEvent
     mapping_end, sequence_end, scalar = yaml.MappingEndEvent, yaml.SequenceEndEvent, \
         yaml.ScalarEvent
-    parser = _Parser(text)
+    try:
+        parser = _Parser(text)
+    except UnicodeError:  # lone surrogates: the loaders say what is wrong
+        raise _NotPlain from None
     try:
         get = parser.get_event
         if type(get()) is not yaml.StreamStartEvent:

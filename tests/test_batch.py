@@ -8,6 +8,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
+from ergofatigue.errors import TaskFileError
 from ergofatigue.results import Report
 from tests.conftest import TASKS
 
@@ -251,3 +252,43 @@ def test_folders_expand_to_their_yaml_files_in_path_order(tmp_path):
     assert found == [".hidden/h.yaml", "a.yaml", "b/1.yaml", "b/2.yml", "c/d/e.yaml",
                      "link.yaml"]
     assert list(task_files([tmp_path / "notes.txt"])) == [tmp_path / "notes.txt"]  # as given
+
+
+def test_a_folder_that_cannot_be_listed_is_a_problem_not_a_silent_skip(tmp_path, monkeypatch):
+    """CI must not pass because a folder of tasks could not be read. Root ignores folder
+    permissions, so the listing failure is simulated."""
+    import os
+
+    from ergofatigue import batch
+
+    _folder(tmp_path, **{"ok/a.yaml": PASSING, "locked/b.yaml": PASSING})
+    listing = os.scandir
+
+    def scandir(path="."):
+        if str(path).endswith("locked"):
+            raise PermissionError(13, "Permission denied")
+        return listing(path)
+
+    monkeypatch.setattr(batch.os, "scandir", scandir)
+    outcomes = list(batch.iter_outcomes([tmp_path]))
+    (problem,) = outcomes[0].checked.problems
+    assert problem.path == str(tmp_path / "locked")
+    assert problem.reason == "cannot read the folder: Permission denied"
+    assert [o.checked.path for o in outcomes[1:]] == [str(tmp_path / "ok" / "a.yaml")]
+    unreadable = []
+    assert list(batch.task_files([tmp_path], unreadable)) == [tmp_path / "ok" / "a.yaml"]
+    assert unreadable == [problem]
+    with pytest.raises(TaskFileError, match="cannot read the folder"):
+        list(batch.task_files([tmp_path]))
+
+
+def test_the_current_folder_names_files_as_pathlib_does(cli, tmp_path):
+    """`evaluate .` reports "a.yaml", not "./a.yaml" (JUnit test ids stay stable)."""
+    from ergofatigue.batch import task_files
+
+    _folder(tmp_path, **{"a.yaml": PASSING, "sub/b.yml": PASSING, "..yaml": PASSING})
+    out = cli("evaluate", ".", "--format", "json", cwd=tmp_path)
+    assert [t["path"] for t in json.loads(out.stdout)["tasks"]] == ["..yaml", "a.yaml",
+                                                                    "sub/b.yml"]
+    assert [str(p) for p in task_files([tmp_path])] == [
+        str(tmp_path / name) for name in ("..yaml", "a.yaml", "sub/b.yml")]

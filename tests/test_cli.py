@@ -134,3 +134,20 @@ def test_json_to_a_text_only_stdout(monkeypatch):
     with contextlib.redirect_stdout(buffer):
         code = main(["evaluate", str(TASKS / "drilling-3.5kg.yaml"), "--format", "json"])
     assert code == 0 and len(json.loads(buffer.getvalue())["tasks"]) == 1
+
+
+def test_the_console_script_lets_click_read_sys_argv(monkeypatch):
+    """As the console script (argv None), main() gives click args=None, so that click expands
+    globs, ~ and %VAR% on Windows, where the shell does not; given argv, it passes it on."""
+    from ergofatigue import cli
+
+    seen = []
+
+    def fake_app(*, args, **settings):
+        seen.append(args)
+        return 0
+
+    monkeypatch.setattr(cli, "_app_for", lambda argv: fake_app)
+    monkeypatch.setattr(sys, "argv", ["ergofatigue", "validate", "tasks\\*.yaml"])
+    assert cli.main() == 0 and cli.main(["schema"]) == 0
+    assert seen == [None, ["schema"]]
