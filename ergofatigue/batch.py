@@ -185,7 +185,7 @@ def iter_outcomes(
 
 def _worker() -> None:
     # A worker forked from the CLI inherits every imported module's objects: frozen, the
-    # garbage collector never scans them again (about 3 % of a worker's time otherwise).
+    # garbage collector never scans them again (measured: 1–2 % of a worker's time).
     gc.freeze()
 
 
