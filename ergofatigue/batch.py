@@ -199,26 +199,18 @@ def _chunk_outcomes(chunks: list[list[str]], jobs: int) -> Iterator[list[Outcome
         yield from pool.map(evaluate_chunk, chunks)
 
 
-@dataclass(frozen=True)
-class BatchResult:
-    """A whole batch in memory: the report and every file's outcome."""
-
-    report: Report
-    outcomes: list[Outcome]
-
-    @property
-    def passed(self) -> bool:
-        return all(not outcome.checked.unmet for outcome in self.outcomes)
-
-    @property
-    def problems(self) -> list[Problem]:
-        return [p for outcome in self.outcomes for p in outcome.checked.problems]
-
-
 def problem_records(problems: Iterable[Problem]) -> list[ProblemRecord]:
     """Problems as the report's ``errors`` entries."""
     return [ProblemRecord(path=p.path, line=p.line, field=p.field, reason=p.reason)
             for p in problems]
+
+
+def collected_report(outcomes: Iterable[Outcome]) -> Report:
+    """The :class:`Report` of a batch's outcomes, held in memory whole."""
+    outcomes = list(outcomes)
+    return Report(version=__version__,
+                  tasks=[o.result for o in outcomes if o.result is not None],
+                  errors=problem_records(p for o in outcomes for p in o.checked.problems))
 
 
 def evaluate_paths(
@@ -226,10 +218,6 @@ def evaluate_paths(
     *,
     jobs: int = 1,
     progress: Callable[[int, int], None] | None = None,
-) -> BatchResult:
+) -> Report:
     """:func:`iter_outcomes`, collected: the :class:`Report` of every task file."""
-    outcomes = list(iter_outcomes(paths, jobs=jobs, progress=progress))
-    results = [o.result for o in outcomes if o.result is not None]
-    problems = [p for o in outcomes for p in o.checked.problems]
-    report = Report(version=__version__, tasks=results, errors=problem_records(problems))
-    return BatchResult(report, outcomes)
+    return collected_report(iter_outcomes(paths, jobs=jobs, progress=progress))

@@ -192,7 +192,7 @@ def evaluate(
     # stderr logged together still hold the report in one piece.
     _print_problems([p for c in checked for p in c.problems])
     if not streaming:
-        _emit_evaluation(fmt, outcomes, checked, output, plotting, plot, plot_data)
+        _emit_evaluation(fmt, outcomes, output, plotting, plot, plot_data)
     if junit is not None:
         from .junit import junit_xml
         from .output import write_atomic
@@ -241,15 +241,12 @@ def _stream_json(outcomes, checked: list, output: Path | None) -> None:
             write(stream)
 
 
-def _emit_evaluation(fmt: Format, outcomes: list, checked: list, output: Path | None,
+def _emit_evaluation(fmt: Format, outcomes: list, output: Path | None,
                      plotting: bool, plot: Path | None, plot_data: Path | None) -> None:
     from . import report
-    from .batch import problem_records
-    from .results import Report
+    from .batch import collected_report
 
-    document = Report(version=__version__,
-                      tasks=[o.result for o in outcomes if o.result is not None],
-                      errors=problem_records(p for c in checked for p in c.problems))
+    document = collected_report(outcomes)
     figure = _figure(plotting and bool(document.tasks),
                      lambda p: p.evaluation_figure(document.tasks))
     _emit(fmt, document, lambda: report.report_sections(document),

@@ -138,7 +138,7 @@ def test_the_streamed_json_report_is_pydantics_dump(tmp_path, names):
 
     files = {"1.yaml": PASSING, "2.yaml": INVALID, "3.yaml": FAILING}
     folder = _folder(tmp_path, **{name: files[name] for name in names})
-    report = evaluate_paths([folder]).report
+    report = evaluate_paths([folder])
     assert len(report.tasks) + len(report.errors) == len(names)
     assert _report_text(report) == report.model_dump_json(indent=2)
 
