@@ -327,6 +327,20 @@ def test_range_check_by_reduction_equals_the_elementwise_search(angles):
         got = error.problems[0].line - 2
     assert got == (int(bad[0]) if bad.size else None)
 
+def _recorded_states(csv_path, spec, n_frames: int):
+    """DH angles, velocities and accelerations of a recording, derived as the evaluation does
+    (one Differentiator over the whole recording): the independent side of the checks."""
+    recording = motion.read_recording(csv_path, spec)
+    diff = motion.Differentiator.for_recording(recording.frames, recording.step_s,
+                                               spec.smoothing.window_s, spec.smoothing.order)
+    anatomical = np.zeros((3, n_frames, 5))
+    for joint, angle in recording.angles_deg.items():
+        k = arm.JOINTS.index(joint)
+        anatomical[0, :, k] = angle
+        anatomical[1:, :, k] = diff.chunk(angle, 0, n_frames, diff.edges(angle))
+    return tuple(arm.dh_angles_rad(v) for v in anatomical)
+
+
 
 # ------------------------------------------------------------------ the evaluation
 def test_the_evaluation_on_threads_equals_one_thread(monkeypatch):
@@ -371,15 +385,7 @@ def test_schedule_torques_equal_inverse_dynamics_segment_by_segment(tmp_path, tw
     _, torque, _ = trace.arrays()
 
     spec = load_task(task_path).motion
-    recording = motion.read_recording(tmp_path / "r.csv", spec)
-    diff = motion.Differentiator.for_recording(recording.frames, recording.step_s,
-                                               spec.smoothing.window_s, spec.smoothing.order)
-    anatomical = np.zeros((3, t.size, 5))
-    for joint, angle in recording.angles_deg.items():
-        k = arm.JOINTS.index(joint)
-        anatomical[0, :, k] = angle
-        anatomical[1:, :, k] = diff.chunk(angle, 0, t.size, diff.edges(angle))
-    q, qd, qdd = (arm.dh_angles_rad(v) for v in anatomical)
+    q, qd, qdd = _recorded_states(tmp_path / "r.csv", spec, t.size)
     starts = [s["from_s"] for s in schedule]
     expected = np.empty((t.size, 5))
     for k in range(-1, len(schedule)):
@@ -407,15 +413,7 @@ def test_drill_loads_task_is_unchanged_by_the_constant_path(tmp_path, two_worker
     motion.evaluate_recording(load_task(task_path), str(task_path), trace=trace)
     _, torque, _ = trace.arrays()
     spec = load_task(task_path).motion
-    recording = motion.read_recording(tmp_path / "r.csv", spec)
-    diff = motion.Differentiator.for_recording(recording.frames, recording.step_s,
-                                               spec.smoothing.window_s, spec.smoothing.order)
-    anatomical = np.zeros((3, t.size, 5))
-    for joint, angle in recording.angles_deg.items():
-        k = arm.JOINTS.index(joint)
-        anatomical[0, :, k] = angle
-        anatomical[1:, :, k] = diff.chunk(angle, 0, t.size, diff.edges(angle))
-    q, qd, qdd = (arm.dh_angles_rad(v) for v in anatomical)
+    q, qd, qdd = _recorded_states(tmp_path / "r.csv", spec, t.size)
     expected = arm.inverse_dynamics(q, qd, qdd, ARM, tool_distance_m=TOOL_M, held_mass_kg=3.5,
                                     force_along_forearm_n=24.525) * arm.ANATOMICAL_SIGN
     assert np.array_equal(torque, expected)
