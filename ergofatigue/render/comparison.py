@@ -5,7 +5,14 @@ from __future__ import annotations
 from typing import Any
 
 from ergofatigue.model.endurance import REGISTRY
-from ergofatigue.render.tables import Column, Section, action_text, fixed, percent
+from ergofatigue.render.tables import (
+    Column,
+    Section,
+    action_text,
+    fixed,
+    percent,
+    rest_seconds,
+)
 
 
 def models_sections(listing) -> list[Section]:
@@ -79,15 +86,29 @@ def _point_columns(comparison) -> list[Column]:
 
 def comparison_sections(comparison) -> list[Section]:
     """`ergofatigue compare`: endurance per model, schedule verdicts, Ma's fitted k."""
-    where = "" if comparison.path is None else f" — {comparison.path}"
-    endurance_rows = []
+    sections = [_endurance_section(comparison)]
+    if comparison.schedule:
+        sections.append(_schedule_section(comparison))
+    if comparison.fits:
+        sections.append(_fits_section(comparison))
+    return sections
+
+
+def _per_model_row(row, key_prefix: str, cell) -> dict[str, Any]:
+    """A point's row with one cell per model (``key_prefix`` + model name) from its estimate."""
+    record = row.model_dump()
+    for estimate in record["estimates"]:
+        record[f"{key_prefix}{estimate['model']}"] = cell(estimate)
+    return record
+
+
+def _endurance_section(comparison) -> Section:
+    rows = []
     for row in comparison.endurance:
-        record = row.model_dump()
-        for estimate in record["estimates"]:
-            record[f"e_{estimate['model']}"] = _endurance_cell(estimate)
+        record = _per_model_row(row, "e_", _endurance_cell)
         # A spread needs two models at least.
         record["ratio"] = _ratio(row.min_s, row.max_s) if row.models_counted > 1 else "–"
-        endurance_rows.append(record)
+        rows.append(record)
     columns = [
         *_point_columns(comparison),
         *_model_columns(comparison, "e_"),
@@ -95,88 +116,81 @@ def comparison_sections(comparison) -> list[Section]:
         Column("Max\n[s]", "max_s", fixed(1)),
         Column("Max/\nmin", "ratio"),
     ]
-    sections = [
-        Section(
-            f"Endurance [s] by model — {comparison.name}{where}",
-            columns,
-            endurance_rows,
-            caption=f"* reference model ({comparison.reference_model}, k = "
-            f"{comparison.k_per_min:g}/min) · † outside the model's domain (shown, not counted in "
-            "min / max) · – no parameters for this joint",
-            group_key="percentile",
-        )
+    where = "" if comparison.path is None else f" — {comparison.path}"
+    return Section(
+        f"Endurance [s] by model — {comparison.name}{where}",
+        columns,
+        rows,
+        caption=f"* reference model ({comparison.reference_model}, k = "
+        f"{comparison.k_per_min:g}/min) · † outside the model's domain (shown, not counted in "
+        "min / max) · – no parameters for this joint",
+        group_key="percentile",
+    )
+
+
+_AGREEMENT_MARKS = {"sustainable": "✓", "not sustainable": "✗", "split": "split"}
+
+
+def _schedule_section(comparison) -> Section:
+    rows = []
+    for row in comparison.schedule:
+        record = _per_model_row(row, "s_", _verdict_cell)
+        mark = _AGREEMENT_MARKS.get(row.verdict or "", "–")
+        record["agree"] = f"{mark} {row.sustainable_count}/{row.models_counted}"
+        rows.append(record)
+    columns = [
+        *_point_columns(comparison),
+        *_model_columns(comparison, "s_"),
+        Column("Min rest\nlow [s]", "min_rest_min_s", rest_seconds),
+        Column("Min rest\nhigh [s]", "min_rest_max_s", rest_seconds),
+        Column("Verdict\n(sustain/\ncounted)", "agree", numeric=False),
     ]
-    if comparison.schedule:
-        schedule_rows = []
-        for row in comparison.schedule:
-            record = row.model_dump()
-            for estimate in record["estimates"]:
-                record[f"s_{estimate['model']}"] = _verdict_cell(estimate)
-            mark = {"sustainable": "✓", "not sustainable": "✗", "split": "split"}
-            record["agree"] = (
-                f"{mark.get(row.verdict or '', '–')} {row.sustainable_count}/{row.models_counted}"
-            )
-            schedule_rows.append(record)
-        columns = [
-            *_point_columns(comparison),
-            *_model_columns(comparison, "s_"),
-            Column(
-                "Min rest\nlow [s]", "min_rest_min_s", lambda v: "none" if v is None else f"{v:.1f}"
-            ),
-            Column(
-                "Min rest\nhigh [s]",
-                "min_rest_max_s",
-                lambda v: "none" if v is None else f"{v:.1f}",
-            ),
-            Column("Verdict\n(sustain/\ncounted)", "agree", numeric=False),
-        ]
-        sections.append(
-            Section(
-                f"Schedule {comparison.work_s:g} s work / {comparison.rest_s:g} s rest: verdict and "
-                "minimum rest [s] by model",
-                columns,
-                schedule_rows,
-                caption=f"✓ sustainable / ✗ not, then the least rest that sustains the bout (none: "
-                f"no rest suffices) · R = {comparison.r_per_min:g}/min · recovery mode "
-                f"{comparison.recovery_mode} · ‡ shown, not counted: Ma's model with k fitted to "
-                "a curve without recovery, or plain 3CC under rests (it over-predicts fatigue "
-                "there) · min rest low / high over the counted models with their own recovery",
-                group_key="percentile",
-            )
-        )
-    if comparison.fits:
-        fit_columns = (
-            Column("Model", "label", numeric=False),
-            Column("Region", "region", numeric=False),
-            Column("Fitted k\n[1/min]", "k_per_min", fixed(3)),
-            Column("ICC(A,1)", "icc", fixed(3)),
-            Column("RMS\nln t", "rms_log", fixed(3)),
-            Column("Curve / fit\nleast", "least", numeric=False),
-            Column("Curve / fit\nlargest", "largest", numeric=False),
-            Column("Loads\n[%MVC]", "loads", numeric=False),
-            Column("Points", "points"),
-        )
-        fit_rows = [
-            {
-                **f.model_dump(),
-                "label": REGISTRY[f.model].label,
-                "loads": f"{100 * f.load_low:g}–{100 * f.load_high:g}",
-                "least": _at_load(f.ratio_min, f.ratio_min_load),
-                "largest": _at_load(f.ratio_max, f.ratio_max_load),
-            }
-            for f in comparison.fits
-        ]
-        sections.append(
-            Section(
-                "Ma's model fitted to each model (least squares in log time)",
-                fit_columns,
-                fit_rows,
-                caption="MET = −ln(f)/(k·f); ICC(A,1): two-way, absolute agreement, single "
-                "measures, on MET [min] over the loads",
-                notes=[*comparison.notes, *comparison.provenance],
-            )
-        )
-    return sections
+    return Section(
+        f"Schedule {comparison.work_s:g} s work / {comparison.rest_s:g} s rest: verdict and "
+        "minimum rest [s] by model",
+        columns,
+        rows,
+        caption=f"✓ sustainable / ✗ not, then the least rest that sustains the bout (none: "
+        f"no rest suffices) · R = {comparison.r_per_min:g}/min · recovery mode "
+        f"{comparison.recovery_mode} · ‡ shown, not counted: Ma's model with k fitted to "
+        "a curve without recovery, or plain 3CC under rests (it over-predicts fatigue "
+        "there) · min rest low / high over the counted models with their own recovery",
+        group_key="percentile",
+    )
+
+
+_FIT_COLUMNS = (
+    Column("Model", "label", numeric=False),
+    Column("Region", "region", numeric=False),
+    Column("Fitted k\n[1/min]", "k_per_min", fixed(3)),
+    Column("ICC(A,1)", "icc", fixed(3)),
+    Column("RMS\nln t", "rms_log", fixed(3)),
+    Column("Curve / fit\nleast", "least", numeric=False),
+    Column("Curve / fit\nlargest", "largest", numeric=False),
+    Column("Loads\n[%MVC]", "loads", numeric=False),
+    Column("Points", "points"),
+)
+
+
+def _fits_section(comparison) -> Section:
+    rows = [
+        {
+            **f.model_dump(),
+            "label": REGISTRY[f.model].label,
+            "loads": f"{100 * f.load_low:g}–{100 * f.load_high:g}",
+            "least": _at_load(f.ratio_min, f.ratio_min_load),
+            "largest": _at_load(f.ratio_max, f.ratio_max_load),
+        }
+        for f in comparison.fits
+    ]
+    return Section(
+        "Ma's model fitted to each model (least squares in log time)",
+        _FIT_COLUMNS,
+        rows,
+        caption="MET = −ln(f)/(k·f); ICC(A,1): two-way, absolute agreement, single "
+        "measures, on MET [min] over the loads",
+        notes=[*comparison.notes, *comparison.provenance],
+    )
 
 
 def _at_load(ratio, load) -> str:

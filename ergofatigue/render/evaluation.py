@@ -14,6 +14,7 @@ from ergofatigue.render.tables import (
     Section,
     action_text,
     fixed,
+    or_dash,
     percent,
     plain,
     with_action,
@@ -71,7 +72,7 @@ def evaluation_sections(result: TaskResult) -> list[Section]:
 CRITERIA_COLUMNS = (
     Column("Met", "met", yes_no, numeric=False),
     Column("Check", "check", numeric=False, whole=True),
-    Column("Pct [%]", "percentile", lambda v: "–" if v is None else f"{v:.2f}"),
+    Column("Pct [%]", "percentile", or_dash(fixed(2))),
     Column("Joint", "joint", action_text, numeric=False),
     Column("Required", "required", plain),
     Column(
@@ -159,7 +160,7 @@ def batch_summary(report: Report) -> Section:
     columns = (
         Column("Task", "task", numeric=False),
         Column("File", "path", numeric=False, whole=True),
-        Column("Cycles,\nweakest", "cycles", lambda v: "–" if v is None else str(v)),
+        Column("Cycles,\nweakest", "cycles", or_dash(str)),
         Column("Members\nsustaining", "sustainable"),
         Column("Criteria", "criteria", numeric=False),
     )

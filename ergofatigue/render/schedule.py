@@ -9,6 +9,9 @@ from ergofatigue.render.tables import (
     Section,
     action_text,
     fixed,
+    matrix_rows,
+    or_dash,
+    rest_seconds,
     with_action,
     with_failure,
     yes_no,
@@ -22,7 +25,7 @@ SCHEDULE_COLUMNS = (
     Column("Steady\nend\n[N·m]", "steady_end_nm", fixed(2)),
     Column("Margin\n[N·m]", "margin_nm", fixed(2)),
     Column("Fails", "failure", numeric=False),
-    Column("Min\nrest\n[s]", "min_rest_s", lambda v: "none" if v is None else f"{v:.1f}"),
+    Column("Min\nrest\n[s]", "min_rest_s", rest_seconds),
     Column("Max\nwork\n[s]", "max_work_s", fixed(1)),
 )
 SCHEDULE_MEMBER_COLUMNS = (
@@ -34,7 +37,7 @@ SCHEDULE_MEMBER_COLUMNS = (
     Column("Cycles\n[1/h]", "cycles_per_hour", fixed(1)),
     Column("Cycles\n/shift", "cycles_per_shift"),
     Column("Done\n/shift", "completed_per_shift"),
-    Column("Shifts", "shifts_needed", lambda v: "–" if v is None else str(v)),
+    Column("Shifts", "shifts_needed", or_dash(str)),
 )
 
 
@@ -75,14 +78,27 @@ def schedule_sections(result: ScheduleResult, detailed: bool = True) -> list[Sec
 def grid_sections(grid: DutyGrid) -> list[Section]:
     """The work × rest map for one member: ✓/✗ and the least margin [N·m] per cell."""
     columns = [Column("Work [s] \\ rest [s]", "work", fixed(1))]
-    columns += [Column(f"{rest:g}", f"r{j}", numeric=True) for j, rest in enumerate(grid.rest_s)]
-    rows = []
-    for i, work in enumerate(grid.work_s):
-        row: dict[str, Any] = {"work": work}
-        for j in range(len(grid.rest_s)):
-            mark = "✓" if grid.safe[i][j] else "✗"
-            row[f"r{j}"] = f"{mark} {grid.margin_nm[i][j]:+.1f}"
-        rows.append(row)
+    columns += [Column(f"{rest:g}", f"c{j}", numeric=True) for j, rest in enumerate(grid.rest_s)]
+
+    def cell(i: int, j: int) -> str:
+        mark = "✓" if grid.safe[i][j] else "✗"
+        return f"{mark} {grid.margin_nm[i][j]:+.1f}"
+
+    rows = matrix_rows("work", grid.work_s, len(grid.rest_s), cell)
+    return [
+        Section(
+            f"Duty cycles for percentile {grid.percentile:.2f} % (z = {grid.z:+.2f}) — {grid.name}",
+            columns,
+            rows,
+            caption="✓ safe (sustainable) / ✗ unsafe; least steady-state margin "
+            "F*_end − L over the joints [N·m]",
+            notes=[_grid_advice(grid), *grid.notes],
+        )
+    ]
+
+
+def _grid_advice(grid: DutyGrid) -> str:
+    """The recommended cell and what it gives, or why no cell is recommended."""
     rec = grid.recommended
     margin = (
         f"≥ {grid.min_margin_nm:g} N·m margin at every joint"
@@ -93,39 +109,28 @@ def grid_sections(grid: DutyGrid) -> list[Section]:
         margin += ", sustainable by every model compare counts"
     if rec is None:
         short = [w for w in grid.work_s if w < grid.cycle_work_s]
-        advice = f"no cell of this grid is sustainable with {margin}" + (
+        return f"no cell of this grid is sustainable with {margin}" + (
             f"; bouts under the task's {grid.cycle_work_s:g} s cycle hold no whole cycle"
             f" ({', '.join(f'{w:g}' for w in short)} s)"
             if short
             else ""
         )
-    else:
-        rounded = (
-            f" (the {rec.grid_work_s:g} s cell, rounded down to whole cycles)"
-            if rec.work_s != rec.grid_work_s
-            else ""
-        )
-        job = (
-            ""
-            if rec.total_s is None
-            else f"; {grid.required_cycles} cycles in {rec.total_s / 3600:.2f} h ({rec.bouts} bouts)"
-        )
-        advice = (
-            f"recommended (most cycles per shift with {margin}): "
-            f"{rec.bout_cycles} × {grid.cycle_work_s:g} s = {rec.work_s:g} s work{rounded}, "
-            f"then {rec.rest_s:g} s rest: {rec.cycles_per_shift} cycles per shift, margin "
-            f"{rec.margin_nm:.2f} N·m ({rec.margin_percent_mvc:.1f} % MVC){job}"
-        )
-    return [
-        Section(
-            f"Duty cycles for percentile {grid.percentile:.2f} % (z = {grid.z:+.2f}) — {grid.name}",
-            columns,
-            rows,
-            caption="✓ safe (sustainable) / ✗ unsafe; least steady-state margin "
-            "F*_end − L over the joints [N·m]",
-            notes=[advice, *grid.notes],
-        )
-    ]
+    rounded = (
+        f" (the {rec.grid_work_s:g} s cell, rounded down to whole cycles)"
+        if rec.work_s != rec.grid_work_s
+        else ""
+    )
+    job = (
+        ""
+        if rec.total_s is None
+        else f"; {grid.required_cycles} cycles in {rec.total_s / 3600:.2f} h ({rec.bouts} bouts)"
+    )
+    return (
+        f"recommended (most cycles per shift with {margin}): "
+        f"{rec.bout_cycles} × {grid.cycle_work_s:g} s = {rec.work_s:g} s work{rounded}, "
+        f"then {rec.rest_s:g} s rest: {rec.cycles_per_shift} cycles per shift, margin "
+        f"{rec.margin_nm:.2f} N·m ({rec.margin_percent_mvc:.1f} % MVC){job}"
+    )
 
 
 def grid_csv_rows(grid: DutyGrid) -> list[dict[str, Any]]:

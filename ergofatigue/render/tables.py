@@ -105,6 +105,17 @@ def with_action(row: dict[str, Any]) -> dict[str, Any]:
     return {**row, "action": action_name(row["joint"], row["direction"])}
 
 
+def matrix_rows(
+    row_key: str, row_values: Sequence[Any], columns: int, cell: Callable[[int, int], str]
+) -> list[dict[str, Any]]:
+    """The rows of a two-way table (duty cycles, capability grids): ``row_key`` holds the row's
+    value, cells ``c0``, ``c1``, … hold ``cell(i, j)``."""
+    return [
+        {row_key: value, **{f"c{j}": cell(i, j) for j in range(columns)}}
+        for i, value in enumerate(row_values)
+    ]
+
+
 def sections_markdown(sections: Sequence[Section]) -> str:
     lines = []
     for section in sections:
@@ -143,3 +154,8 @@ def rows_csv(rows: Sequence[dict[str, Any]]) -> str:
 
 def or_dash(fmt: Callable[[Any], str]) -> Callable[[Any], str]:
     return lambda value: "–" if value is None else fmt(value)
+
+
+def rest_seconds(value: Any) -> str:
+    """A least rest [s], or none where no rest suffices (the schedule and compare tables)."""
+    return "none" if value is None else f"{value:.1f}"
