@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ergofatigue.body.joints import action_name
-from ergofatigue.render.tables import Column, Section, action_text, fixed
+from ergofatigue.render.tables import Column, Section, action_text, fixed, matrix_rows, or_dash
 from ergofatigue.results.capability import CapabilityGrid, CapabilityResult
 
 _VERDICT_WORDS = {
@@ -28,16 +28,24 @@ def _share(value: Any) -> str:
 def capability_sections(result: CapabilityResult, detailed: bool = True) -> list[Section]:
     """Percent capable (``CapabilityResult``): per sex and joint, one column per verdict; with
     ``detailed``, the boundary strengths and the strength × fatigue-rate tables."""
-    verdicts = list(dict.fromkeys(r.verdict for r in result.rows))
+    sections = [_capable_section(result)]
+    if detailed:
+        sections.append(_boundary_section(result))
+        sections += [_grid_section(grid) for grid in result.grids]
+    return sections
+
+
+def _effort(row) -> str:
+    """A row's joint effort: the action, or the joint alone (``all``) when it has no direction."""
+    return row.joint if row.direction is None else action_name(row.joint, row.direction)
+
+
+def _capable_rows(result: CapabilityResult) -> list[dict[str, Any]]:
+    """One row per sex and joint effort with a cell per verdict; with more than one fatigue
+    rate, a row per sex for every joint judged independently too."""
     table: dict[tuple[str, str], dict[str, Any]] = {}
     for r in result.rows:
-        row = table.setdefault(
-            (r.sex, r.joint),
-            {
-                "sex": r.sex,
-                "joint": r.joint if r.direction is None else action_name(r.joint, r.direction),
-            },
-        )
+        row = table.setdefault((r.sex, r.joint), {"sex": r.sex, "joint": _effort(r)})
         row[r.verdict] = r.percent_capable
         if r.joint == "all" and r.verdict == "cycles":
             row["limiting"] = r.limiting_joint
@@ -46,12 +54,12 @@ def capability_sections(result: CapabilityResult, detailed: bool = True) -> list
                 (r.sex, "all_independent"), {"sex": r.sex, "joint": "all, independent joints"}
             )
             low[r.verdict] = r.percent_capable_independent
-    columns = [
-        Column("Sex", "sex", numeric=False),
-        Column("Joint effort", "joint", action_text, numeric=False),
-    ]
-    columns += [Column(f"{v}\n[%]", v, _share) for v in verdicts]
-    rates = "; ".join(
+    return list(table.values())
+
+
+def _rates_text(result: CapabilityResult) -> str:
+    """The fatigue rate of each joint effort, for the caption."""
+    return "; ".join(
         f"{action_name(f.joint, f.direction).replace('_', ' ')} k = {f.mean_per_min:g}"
         + (
             f" ± {f.sd_per_min:g}/min (truncated normal, mean {f.truncated_mean_per_min:.3g})"
@@ -60,67 +68,61 @@ def capability_sections(result: CapabilityResult, detailed: bool = True) -> list
         )
         for f in result.fatigue_rates
     )
+
+
+def _capable_section(result: CapabilityResult) -> Section:
+    verdicts = list(dict.fromkeys(r.verdict for r in result.rows))
+    columns = [
+        Column("Sex", "sex", numeric=False),
+        Column("Joint effort", "joint", action_text, numeric=False),
+    ]
+    columns += [Column(f"{v}\n[%]", v, _share) for v in verdicts]
     caption = (
         f"N = {result.cycles} cycles ({result.cycles_from}) · {result.work_s:g} s work / "
-        f"{result.rest_s:g} s rest · recovery mode: {result.recovery_mode} · {rates}"
+        f"{result.rest_s:g} s rest · recovery mode: {result.recovery_mode} · {_rates_text(result)}"
     )
     legend = [f"{v}: {_VERDICT_WORDS[v]}" for v in verdicts]
-    sections = [
-        Section(
-            f"Percent capable — {result.name}",
-            columns,
-            list(table.values()),
-            caption=caption,
-            group_key="sex",
-            notes=[
-                "all: every loaded joint, the limiting joint decides; " + "; ".join(legend),
-                *result.notes,
-                *(f"assumption: {a}" for a in result.assumptions),
-                *result.provenance,
-            ],
-        )
-    ]
-    if not detailed:
-        return sections
-    boundary_columns = (
-        Column("Sex", "sex", numeric=False),
-        Column("Joint effort", "action", action_text, numeric=False),
-        Column("Verdict", "verdict", numeric=False),
-        Column("Capable\n[%]", "percent_capable", _share),
-        Column(
-            "Boundary\nstrength\n[N·m]",
-            "boundary_strength_nm",
-            lambda v: "–" if v is None else f"{v:.2f}",
-        ),
-        Column("Boundary\npct [%]", "boundary_percentile", _share),
-        Column(
-            "Limiting joint",
-            "limiting_joint",
-            lambda v: "" if v is None else action_text(v),
-            numeric=False,
-        ),
+    return Section(
+        f"Percent capable — {result.name}",
+        columns,
+        _capable_rows(result),
+        caption=caption,
+        group_key="sex",
+        notes=[
+            "all: every loaded joint, the limiting joint decides; " + "; ".join(legend),
+            *result.notes,
+            *(f"assumption: {a}" for a in result.assumptions),
+            *result.provenance,
+        ],
     )
-    rows = [
-        {
-            **r.model_dump(),
-            "action": r.joint if r.direction is None else action_name(r.joint, r.direction),
-        }
-        for r in result.rows
-    ]
-    sections.append(
-        Section(
-            "Boundary strength at the median fatigue rate",
-            boundary_columns,
-            rows,
-            group_key="sex",
-            caption="the least strength that meets the verdict, and its percentile (the share "
-            "that does not); unbounded: no strength suffices",
-            notes=[result.method],
-        )
+
+
+_BOUNDARY_COLUMNS = (
+    Column("Sex", "sex", numeric=False),
+    Column("Joint effort", "action", action_text, numeric=False),
+    Column("Verdict", "verdict", numeric=False),
+    Column("Capable\n[%]", "percent_capable", _share),
+    Column("Boundary\nstrength\n[N·m]", "boundary_strength_nm", or_dash(fixed(2))),
+    Column("Boundary\npct [%]", "boundary_percentile", _share),
+    Column(
+        "Limiting joint",
+        "limiting_joint",
+        lambda v: "" if v is None else action_text(v),
+        numeric=False,
+    ),
+)
+
+
+def _boundary_section(result: CapabilityResult) -> Section:
+    return Section(
+        "Boundary strength at the median fatigue rate",
+        _BOUNDARY_COLUMNS,
+        [{**r.model_dump(), "action": _effort(r)} for r in result.rows],
+        group_key="sex",
+        caption="the least strength that meets the verdict, and its percentile (the share "
+        "that does not); unbounded: no strength suffices",
+        notes=[result.method],
     )
-    for grid in result.grids:
-        sections.append(_grid_section(grid))
-    return sections
 
 
 def _grid_section(grid: CapabilityGrid) -> Section:
@@ -130,13 +132,11 @@ def _grid_section(grid: CapabilityGrid) -> Section:
         heads = [f"k {p:g} %" for p in grid.k_percentiles]
     columns = [Column("Strength pct [%]", "strength", fixed(2))]
     columns += [Column(h, f"c{j}", numeric=False) for j, h in enumerate(heads)]
-    rows = []
-    for i, percentile in enumerate(grid.strength_percentiles):
-        row: dict[str, Any] = {"strength": percentile}
-        for j in range(len(heads)):
-            joint = grid.limiting_joint[i][j]
-            row[f"c{j}"] = "✓" if grid.capable[i][j] else f"✗ {action_text(joint)}"
-        rows.append(row)
+
+    def cell(i: int, j: int) -> str:
+        return "✓" if grid.capable[i][j] else f"✗ {action_text(grid.limiting_joint[i][j])}"
+
+    rows = matrix_rows("strength", grid.strength_percentiles, len(heads), cell)
     return Section(
         f"{grid.sex}: {grid.verdict} — strength percentile × fatigue-rate percentile",
         columns,

@@ -17,33 +17,50 @@ def _short(joint: str) -> str:
     return joint.replace("_", " ").replace("shoulder ", "sh. ").replace("humeral ", "hum. ")
 
 
+def _by_joint(values: dict[str, float] | None, joints: Sequence[str], key: str) -> dict[str, Any]:
+    """One cell per joint, keyed ``key.format(joint)``; empty where the row has no values
+    (an unreachable distance)."""
+    return {key.format(joint): None if values is None else values[joint] for joint in joints}
+
+
 def _flat_posture_row(row, solved: Sequence[str]) -> dict[str, Any]:
-    flat: dict[str, Any] = row.model_dump()
-    for joint in solved:
-        flat[f"q_{joint}"] = None if row.posture_deg is None else row.posture_deg[joint]
-        flat[f"d_{joint}"] = (
-            None if row.discomfort_by_joint is None else row.discomfort_by_joint[joint]
-        )
-    return flat
+    return {
+        **row.model_dump(),
+        **_by_joint(row.posture_deg, solved, "q_{}"),
+        **_by_joint(row.discomfort_by_joint, solved, "d_{}"),
+    }
 
 
 def optimize_sections(result) -> list[Section]:
     """The tables of ``ergofatigue optimize`` (an :class:`~ergofatigue.results.posture.OptimizeResult`):
     the distance sweep, the recommended posture and the Pareto front."""
-    solved = result.solved_joints
     angle_columns = [
-        Column(f"{_short(j).capitalize()}\n[°]", f"q_{j}", or_dash(fixed(1))) for j in solved
+        Column(f"{_short(j).capitalize()}\n[°]", f"q_{j}", or_dash(fixed(1)))
+        for j in result.solved_joints
     ]
+    return [
+        _sweep_section(result, angle_columns),
+        _recommended_section(result, angle_columns),
+        _pareto_section(result, angle_columns),
+    ]
+
+
+def _sweep_caption(result) -> str:
+    """What the sweep's numbers are: the equations, their parameters and the solver."""
     w1, w2 = result.weights
-    caption = (
+    return (
         f"stress Σ(Γ/Γmax)² (Eq. 11) at percentile {result.percentile:.4g} % "
         f"(z = {result.z:+.2f}); discomfort (Eq. 12–15, penalty {result.penalty}, "
         f"G = {result.gain_g:g}); objective (Eq. 10) = {w1:g}·S/Smax + {w2:g}·D/Dmax, "
         f"Smax = {result.stress_max:.4g}, Dmax = {result.discomfort_max:.4g}; "
         f"IK: {result.solver}"
     )
+
+
+def _sweep_section(result, angle_columns: list[Column]) -> Section:
+    solved = result.solved_joints
     best = result.optimum.distance_m
-    sweep_rows = []
+    rows = []
     for row in result.rows:
         flat = _flat_posture_row(row, solved)
         flat["best"] = (
@@ -51,8 +68,8 @@ def optimize_sections(result) -> list[Section]:
             if row.reachable and row.distance_m == best
             else ("" if row.reachable else "unreachable")
         )
-        sweep_rows.append(flat)
-    sweep_columns = [
+        rows.append(flat)
+    columns = [
         Column("Distance\n[m]", "distance_m", fixed(3)),
         *angle_columns,
         Column("Stress\nindex", "stress_index", or_dash(fixed(4))),
@@ -63,59 +80,60 @@ def optimize_sections(result) -> list[Section]:
         Column("Objective", "objective", or_dash(fixed(4))),
         Column("", "best", numeric=False),
     ]
-    neutral = ", ".join(f"{_short(j)} {result.neutral_deg[j]:g}°" for j in solved)
-    sections = [
-        Section(
-            f"Distance sweep — {result.name} — {result.path}",
-            sweep_columns,
-            sweep_rows,
-            caption=caption,
-            notes=list(result.notes),
-        )
-    ]
+    return Section(
+        f"Distance sweep — {result.name} — {result.path}",
+        columns,
+        rows,
+        caption=_sweep_caption(result),
+        notes=list(result.notes),
+    )
+
+
+def _recommended_section(result, angle_columns: list[Column]) -> Section:
+    solved = result.solved_joints
     chosen = [("grid", result.optimum)]
     if result.refined is not None:
         chosen.append(("refined", result.refined))
-    best_rows = [{**_flat_posture_row(row, solved), "kind": kind} for kind, row in chosen]
-    sections.append(
-        Section(
-            f"Recommended posture (w1 = {w1:g}, w2 = {w2:g})",
-            [
-                Column("Search", "kind", numeric=False),
-                Column("Distance\n[m]", "distance_m", fixed(4)),
-                *angle_columns,
-                Column("Stress\nindex", "stress_index", fixed(4)),
-                Column("Discomf.\ntotal", "discomfort", _sci),
-                Column("Objective", "objective", fixed(4)),
-            ],
-            best_rows,
-            caption=f"neutral positions: {neutral}; 'refined': the continuous minimum "
-            "between the grid neighbours, same normalisation",
-            notes=_optimum_notes(result),
-        )
+    w1, w2 = result.weights
+    neutral = ", ".join(f"{_short(j)} {result.neutral_deg[j]:g}°" for j in solved)
+    return Section(
+        f"Recommended posture (w1 = {w1:g}, w2 = {w2:g})",
+        [
+            Column("Search", "kind", numeric=False),
+            Column("Distance\n[m]", "distance_m", fixed(4)),
+            *angle_columns,
+            Column("Stress\nindex", "stress_index", fixed(4)),
+            Column("Discomf.\ntotal", "discomfort", _sci),
+            Column("Objective", "objective", fixed(4)),
+        ],
+        [{**_flat_posture_row(row, solved), "kind": kind} for kind, row in chosen],
+        caption=f"neutral positions: {neutral}; 'refined': the continuous minimum "
+        "between the grid neighbours, same normalisation",
+        notes=_optimum_notes(result),
     )
-    pareto_rows = []
-    for point in result.pareto:
-        flat = point.model_dump()
-        for joint in solved:
-            flat[f"q_{joint}"] = point.posture_deg[joint]
-        pareto_rows.append(flat)
-    sections.append(
-        Section(
-            "Pareto front (weights w1 + w2 = 1)",
-            [
-                Column("w1\nstress", "stress_weight", fixed(2)),
-                Column("w2\ndiscomf.", "discomfort_weight", fixed(2)),
-                Column("Distance\n[m]", "distance_m", fixed(3)),
-                *angle_columns,
-                Column("S/Smax", "stress_normalised", fixed(3)),
-                Column("D/Dmax", "discomfort_normalised", fixed(3)),
-            ],
-            pareto_rows,
-            caption="for each weight pair, the best distance of the sweep",
-        )
+
+
+def _pareto_section(result, angle_columns: list[Column]) -> Section:
+    rows = [
+        {
+            **point.model_dump(),
+            **_by_joint(point.posture_deg, result.solved_joints, "q_{}"),
+        }
+        for point in result.pareto
+    ]
+    return Section(
+        "Pareto front (weights w1 + w2 = 1)",
+        [
+            Column("w1\nstress", "stress_weight", fixed(2)),
+            Column("w2\ndiscomf.", "discomfort_weight", fixed(2)),
+            Column("Distance\n[m]", "distance_m", fixed(3)),
+            *angle_columns,
+            Column("S/Smax", "stress_normalised", fixed(3)),
+            Column("D/Dmax", "discomfort_normalised", fixed(3)),
+        ],
+        rows,
+        caption="for each weight pair, the best distance of the sweep",
     )
-    return sections
 
 
 def _optimum_notes(result) -> list[str]:
@@ -145,15 +163,10 @@ def optimize_csv_rows(result) -> list[dict[str, Any]]:
             "reachable": row.reachable,
             "reason": row.reason,
         }
-        for joint in JOINTS:
-            flat[f"{joint}_deg"] = None if row.posture_deg is None else row.posture_deg[joint]
-        for joint in JOINTS:
-            flat[f"{joint}_torque_nm"] = None if row.torque_nm is None else row.torque_nm[joint]
+        flat.update(_by_joint(row.posture_deg, JOINTS, "{}_deg"))
+        flat.update(_by_joint(row.torque_nm, JOINTS, "{}_torque_nm"))
         flat["stress_index"] = row.stress_index
-        for joint in JOINTS:
-            flat[f"{joint}_discomfort"] = (
-                None if row.discomfort_by_joint is None else row.discomfort_by_joint[joint]
-            )
+        flat.update(_by_joint(row.discomfort_by_joint, JOINTS, "{}_discomfort"))
         flat.update(
             discomfort=row.discomfort,
             stress_normalised=row.stress_normalised,
