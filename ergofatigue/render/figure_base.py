@@ -193,6 +193,27 @@ def member_label(percentile: float, z: float) -> str:
     return f"P{percentile:.3g} (z = {z:+.2f})"
 
 
+def member_series(
+    ax: Axes, x, y, series: str, member: tuple[float, float], index: int, count: int, **style
+) -> None:
+    """The curve of the ``index``-th of ``count`` members (percentile, z), in its line style;
+    ``series`` names the quantity (``"capacity"``, ``"strength"``)."""
+    label = member_label(*member)
+    add_series(ax, x, y, f"{series} {label}", label=label, **style, **line_style(index, count))
+
+
+def hollow_marker(marker: str, size: float) -> dict[str, Any]:
+    """The style of a marked point without a line: white inside, black edge (the markers that
+    stand out from the members' curves in colour and in greyscale)."""
+    return {
+        "linestyle": "none",
+        "marker": marker,
+        "markersize": size,
+        "markerfacecolor": "white",
+        "markeredgecolor": "black",
+    }
+
+
 def effort_label(joint: str, direction: str) -> str:
     return action_name(joint, direction).replace("_", " ")
 

@@ -63,8 +63,10 @@ from ergofatigue.render.figure_base import (  # noqa: F401
     figure_legend,
     group_rows,
     hide_unused,
+    hollow_marker,
     line_style,
     member_label,
+    member_series,
     name_panel,
     new_figure,
     panel_name,
@@ -154,57 +156,77 @@ def evaluation_figure(
 def _holding_panel(
     ax: Axes, task: TaskResult, joint: str, direction: str, rows, prefix: str
 ) -> None:
-    m = task.model
-    params = _model_kwargs(m)
+    params = _model_kwargs(task.model)
     load = np.array([r.torque_nm for r in rows])
     strength = np.array([r.strength_nm for r in rows])
     horizon = traces.holding_horizon_s(load, strength, **params)
     time = np.linspace(0.0, horizon, CURVE_POINTS)
     endurance = fatigue.endurance_time_s(load, strength, **params)
-    panel = f"{task.name}: {effort_label(joint, direction)}"
-    name_panel(ax, panel)
+    name_panel(ax, f"{task.name}: {effort_label(joint, direction)}")
     for n, row in enumerate(rows):
-        style = line_style(n, len(rows))
         capacity = fatigue.capacity_nm(time, row.torque_nm, row.strength_nm, **params)
-        add_series(
-            ax,
-            time,
-            capacity,
-            f"capacity {member_label(row.percentile, row.z)}",
-            label=member_label(row.percentile, row.z),
-            markevery=(n * 8, 50),
-            **style,
+        member_series(
+            ax, time, capacity, "capacity", _member(row), n, len(rows), markevery=(n * 8, 50)
         )
+    _load_line(ax, horizon, load.max())
+    _member_marks(
+        ax,
+        [(n, endurance[n], row) for n, row in enumerate(rows) if math.isfinite(endurance[n])],
+        "endurance",
+        "endurance (capacity = load)",
+        hollow_marker("o", 7),
+    )
+    _capacity_axes(
+        ax,
+        f"{prefix}{effort_label(joint, direction)}, load {load.max():.2f} N·m",
+        "time holding the load [s]",
+        horizon,
+        max(strength.max(), load.max()),  # the load may exceed MVC
+    )
+
+
+def _member(row) -> tuple[float, float]:
+    """A row's member: (percentile, z)."""
+    return row.percentile, row.z
+
+
+def _load_line(ax: Axes, horizon: float, torque: float) -> None:
+    """The load a capacity panel's members hold, as a dashed line from 0 to ``horizon`` [s]."""
     add_series(
         ax,
         [0.0, horizon],
-        [load.max(), load.max()],
+        [torque, torque],
         "load",
         color="black",
         linewidth=1.2,
         linestyle=(0, (6, 3)),
         label="load",
     )
-    for n, row in enumerate(rows):
-        if math.isfinite(endurance[n]):
-            add_series(
-                ax,
-                [endurance[n]],
-                [row.torque_nm],
-                f"endurance {member_label(row.percentile, row.z)}",
-                linestyle="none",
-                marker="o",
-                markersize=7,
-                markerfacecolor="white",
-                markeredgecolor="black",
-                label="endurance (capacity = load)" if n == 0 else "_nolegend_",
-                clip_on=False,
-            )
-    ax.set_title(f"{prefix}{effort_label(joint, direction)}, load {load.max():.2f} N·m")
-    ax.set_xlabel("time holding the load [s]")
+
+
+def _member_marks(ax: Axes, marks, series: str, label: str, style: dict) -> None:
+    """A point per member on its load line, at ``(index, time, row)`` of ``marks``; the legend
+    names the mark once, at index 0."""
+    for n, time, row in marks:
+        add_series(
+            ax,
+            [time],
+            [row.torque_nm],
+            f"{series} {member_label(*_member(row))}",
+            **style,
+            label=label if n == 0 else "_nolegend_",
+            clip_on=False,
+        )
+
+
+def _capacity_axes(ax: Axes, title: str, x_label: str, horizon: float, top: float) -> None:
+    """Title, labels and limits of a capacity-over-time panel: 0 to ``horizon`` [s], capacity
+    from 0 to a little above ``top`` [N·m]."""
+    ax.set_title(title)
+    ax.set_xlabel(x_label)
     ax.set_ylabel("capacity Γcem [N·m]")
     ax.set_xlim(0.0, horizon)
-    ax.set_ylim(0.0, 1.05 * max(strength.max(), load.max()))  # the load may exceed MVC
+    ax.set_ylim(0.0, 1.05 * top)
     ax.grid(True, alpha=0.3)
 
 
@@ -254,26 +276,14 @@ def _surface_panel(ax: Axes, c: SurfaceCurves, result: TaskResult, prefix: str) 
         if a != axis
     )
     name_panel(ax, f"{result.name}: {action.replace('_', ' ')} strength by {axis}")
-    for n, ((percentile, member_z), curve) in enumerate(zip(members, curves, strict=True)):
-        add_series(
-            ax,
-            angle,
-            curve,
-            f"strength {member_label(percentile, member_z)}",
-            label=member_label(percentile, member_z),
-            markevery=(n * 8, 50),
-            **line_style(n, len(members)),
-        )
+    for n, (member, curve) in enumerate(zip(members, curves, strict=True)):
+        member_series(ax, angle, curve, "strength", member, n, len(members), markevery=(n * 8, 50))
     add_series(
         ax,
         [posture[axes.index(axis)]] * len(z),
         at_posture,
         "task posture",
-        linestyle="none",
-        marker="h",
-        markersize=9,
-        markerfacecolor="white",
-        markeredgecolor="black",
+        **hollow_marker("h", 9),
         label="the task's posture",
     )
     ax.set_title(
@@ -328,48 +338,34 @@ def _schedule_panel(ax: Axes, result: ScheduleResult, effort, rows, n_cycles: in
         time, capacity = traces.capacity_trace_nm(
             result.work_s, result.rest_s, row.torque_nm, row.strength_nm, n_cycles, **params
         )
-        add_series(
+        member_series(
             ax,
             time,
             capacity,
-            f"capacity {member_label(row.percentile, row.z)}",
-            label=member_label(row.percentile, row.z),
+            "capacity",
+            _member(row),
+            n,
+            len(rows),
             linewidth=1.2,
             markevery=(n * every // max(len(rows), 1), every),
-            **line_style(n, len(rows)),
         )
     torque = rows[0].torque_nm
-    add_series(
-        ax,
-        [0.0, horizon],
-        [torque, torque],
-        "load",
-        color="black",
-        linewidth=1.2,
-        linestyle=(0, (6, 3)),
-        label="load",
-    )
+    _load_line(ax, horizon, torque)
     failing = [r for r in rows if r.failure_time_s is not None and r.failure_time_s <= horizon]
-    for n, row in enumerate(failing):
-        add_series(
-            ax,
-            [row.failure_time_s],
-            [row.torque_nm],
-            f"first failure {member_label(row.percentile, row.z)}",
-            linestyle="none",
-            marker="X",
-            markersize=9,
-            markerfacecolor="white",
-            markeredgecolor="black",
-            label="first failure (capacity < load)" if n == 0 else "_nolegend_",
-            clip_on=False,
-        )
-    ax.set_title(f"{effort_label(joint, direction)}, load {torque:.2f} N·m")
-    ax.set_xlabel("time from the first bout [s]")
-    ax.set_ylabel("capacity Γcem [N·m]")
-    ax.set_xlim(0.0, horizon)
-    ax.set_ylim(0.0, 1.05 * max(max(r.strength_nm for r in rows), torque))
-    ax.grid(True, alpha=0.3)
+    _member_marks(
+        ax,
+        [(n, row.failure_time_s, row) for n, row in enumerate(failing)],
+        "first failure",
+        "first failure (capacity < load)",
+        hollow_marker("X", 9),
+    )
+    _capacity_axes(
+        ax,
+        f"{effort_label(joint, direction)}, load {torque:.2f} N·m",
+        "time from the first bout [s]",
+        horizon,
+        max(max(r.strength_nm for r in rows), torque),
+    )
 
 
 # --------------------------------------------------------------------------- duty-cycle map
@@ -407,11 +403,7 @@ def _duty_cells(ax: Axes, grid: DutyGrid, work_edges, rest_edges) -> None:
         works[work_index],
         rests[rest_index],
         "safe cell",
-        linestyle="none",
-        marker="o",
-        markerfacecolor="white",
-        markeredgecolor="black",
-        markersize=5,
+        **hollow_marker("o", 5),
         label="safe (sustainable)",
     )
     work_index, rest_index = np.nonzero(~safe)
@@ -437,14 +429,37 @@ def duty_grid_figure(grid: DutyGrid, member: DutyMember) -> Figure:
     the recommended schedule, when there is one. ``member`` gives the member's loads and
     strengths (the grid stores only verdicts and margins).
     """
-    load, strength, params = member.load_nm, member.strength_nm, member.params
-    works, rests = np.asarray(grid.work_s), np.asarray(grid.rest_s)
-    work_edges, rest_edges = _cell_edges(works), _cell_edges(rests)
+    work_edges, rest_edges = _cell_edges(grid.work_s), _cell_edges(grid.rest_s)
     member_name = member_label(grid.percentile, grid.z)
     figure, axes = new_figure(1, 1, grid.name, width_in=GRID_WIDTH_IN)
     ax = axes[0, 0]
     name_panel(ax, f"{grid.name}: duty cycles {member_name}")
     _duty_cells(ax, grid, work_edges, rest_edges)
+    _duty_boundary(ax, member, work_edges, rest_edges)
+    rec = grid.recommended
+    if rec is not None:
+        add_series(
+            ax,
+            [rec.work_s],
+            [rec.rest_s],
+            "recommended",
+            **hollow_marker("*", 14),
+            label=f"recommended: {rec.bout_cycles} × {grid.cycle_work_s:g} s, "
+            f"{rec.rest_s:g} s rest",
+        )
+    ax.set_title(f"duty cycles for {member_name}: {len(grid.work_s)} × {len(grid.rest_s)} cells")
+    ax.set_xlabel("work bout [s]")
+    ax.set_ylabel("rest after each bout [s]")
+    ax.set_xlim(work_edges[0], work_edges[-1])
+    ax.set_ylim(rest_edges[0], rest_edges[-1])
+    figure_legend(figure)
+    return figure
+
+
+def _duty_boundary(ax: Axes, member: DutyMember, work_edges, rest_edges) -> None:
+    """The boundary between safe and unsafe cells: the minimum rest over the work range
+    (where finite), and the shortest endurance, beyond which no rest suffices."""
+    load, strength, params = member.load_nm, member.strength_nm, member.params
     low = max(work_edges[0], 0.0)
     work_curve = np.linspace(
         low if low > 0 else work_edges[-1] / CURVE_POINTS, work_edges[-1], CURVE_POINTS
@@ -472,25 +487,3 @@ def duty_grid_figure(grid: DutyGrid, member: DutyMember) -> Figure:
             linewidth=1.5,
             label=f"endurance {endurance:.1f} s: no rest suffices beyond",
         )
-    rec = grid.recommended
-    if rec is not None:
-        add_series(
-            ax,
-            [rec.work_s],
-            [rec.rest_s],
-            "recommended",
-            linestyle="none",
-            marker="*",
-            markersize=14,
-            markerfacecolor="white",
-            markeredgecolor="black",
-            label=f"recommended: {rec.bout_cycles} × {grid.cycle_work_s:g} s, "
-            f"{rec.rest_s:g} s rest",
-        )
-    ax.set_title(f"duty cycles for {member_name}: {len(works)} × {len(rests)} cells")
-    ax.set_xlabel("work bout [s]")
-    ax.set_ylabel("rest after each bout [s]")
-    ax.set_xlim(work_edges[0], work_edges[-1])
-    ax.set_ylim(rest_edges[0], rest_edges[-1])
-    figure_legend(figure)
-    return figure

@@ -7,7 +7,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from ergofatigue.render.figure_base import add_series, line_style, name_panel, new_figure
+from ergofatigue.render.figure_base import (
+    add_series,
+    hollow_marker,
+    line_style,
+    name_panel,
+    new_figure,
+)
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -69,11 +75,7 @@ class _Sweep:
             [best.distance_m],
             [value(best)],
             f"grid optimum{suffix}",
-            linestyle="none",
-            marker="o",
-            markersize=8,
-            markerfacecolor="white",
-            markeredgecolor="black",
+            **hollow_marker("o", 8),
             label=f"grid optimum {best.distance_m:.3f} m" if legend else "_nolegend_",
         )
         if refined is not None:
@@ -92,50 +94,49 @@ class _Sweep:
 
 def _stress_panel(ax: Axes, sweep: _Sweep) -> None:
     ax = sweep.panel(ax, "stress index (Eq. 11)", "stress index S = Σ (Γ/Γmax)² [–]")
+    _total_series(ax, sweep, "stress index", lambda r: r.stress_index, marker="o", label="S")
+
+
+def _discomfort_panel(ax: Axes, sweep: _Sweep) -> None:
+    ax = sweep.panel(ax, "discomfort, all joints", "discomfort D [–]")
+    _total_series(ax, sweep, "discomfort", lambda r: r.discomfort, marker="s", label="D")
+
+
+def _total_series(ax: Axes, sweep: _Sweep, series: str, value, marker: str, label: str) -> None:
+    """One index over the sweep (``value`` of a row) with the optima marked on it."""
     add_series(
         ax,
         sweep.distance,
-        [r.stress_index for r in sweep.rows],
-        "stress index",
+        [value(r) for r in sweep.rows],
+        series,
         color="black",
-        marker="o",
+        marker=marker,
         markersize=3,
-        label="S",
+        label=label,
     )
-    sweep.optimum_marks(ax, lambda r: r.stress_index)
+    sweep.optimum_marks(ax, value)
     ax.legend(fontsize="small")
 
 
 def _joint_discomfort_panel(ax: Axes, sweep: _Sweep) -> None:
     ax = sweep.panel(ax, "discomfort per joint (Eq. 12)", "discomfort [–]")
+    _joint_series(ax, sweep, "discomfort", lambda r: r.discomfort_by_joint)
+    ax.set_yscale("log")
+    ax.legend(fontsize="small")
+
+
+def _joint_series(ax: Axes, sweep: _Sweep, series: str, values) -> None:
+    """A curve per solved joint over the sweep, ``values`` of a row holding each joint's."""
     joints = sweep.result.solved_joints
     for n, joint in enumerate(joints):
         add_series(
             ax,
             sweep.distance,
-            [(r.discomfort_by_joint or {})[joint] for r in sweep.rows],
-            f"discomfort {joint}",
+            [(values(r) or {})[joint] for r in sweep.rows],
+            f"{series} {joint}",
             label=joint.replace("_", " "),
             **{**line_style(n, len(joints)), "markersize": 3},
         )
-    ax.set_yscale("log")
-    ax.legend(fontsize="small")
-
-
-def _discomfort_panel(ax: Axes, sweep: _Sweep) -> None:
-    ax = sweep.panel(ax, "discomfort, all joints", "discomfort D [–]")
-    add_series(
-        ax,
-        sweep.distance,
-        [r.discomfort for r in sweep.rows],
-        "discomfort",
-        color="black",
-        marker="s",
-        markersize=3,
-        label="D",
-    )
-    sweep.optimum_marks(ax, lambda r: r.discomfort)
-    ax.legend(fontsize="small")
 
 
 def _objective_panel(ax: Axes, sweep: _Sweep) -> None:
@@ -193,11 +194,7 @@ def _pareto_panel(ax: Axes, sweep: _Sweep) -> None:
         [p.stress_normalised for p in front],
         [p.discomfort_normalised for p in front],
         "pareto front",
-        linestyle="none",
-        marker="D",
-        markersize=6,
-        markerfacecolor="white",
-        markeredgecolor="black",
+        **hollow_marker("D", 6),
         label="best for w1 = 0 … 1",
     )
     for point in (front[0], front[len(front) // 2], front[-1]):
@@ -213,17 +210,8 @@ def _pareto_panel(ax: Axes, sweep: _Sweep) -> None:
 
 def _posture_panel(ax: Axes, sweep: _Sweep) -> None:
     ax = sweep.panel(ax, "posture", "joint angle [deg]")
-    joints = sweep.result.solved_joints
-    for n, joint in enumerate(joints):
-        add_series(
-            ax,
-            sweep.distance,
-            [(r.posture_deg or {})[joint] for r in sweep.rows],
-            f"angle {joint}",
-            label=joint.replace("_", " "),
-            **{**line_style(n, len(joints)), "markersize": 3},
-        )
-    for n, joint in enumerate(joints):
+    _joint_series(ax, sweep, "angle", lambda r: r.posture_deg)
+    for n, joint in enumerate(sweep.result.solved_joints):
         sweep.optimum_marks(
             ax, lambda r, joint=joint: (r.posture_deg or {})[joint], f" {joint}", n == 0
         )
