@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -78,44 +79,75 @@ def criterion_outcomes(
 ) -> list[CriterionOutcome]:
     """The checks of one acceptance criterion, from the metrics of its one member (and, for
     ``min_percent_capable``, the task's percent capable)."""
-    p = criterion.percentile
     load = np.array([j.torque_nm for j in joints])
     first = {key: value[0] for key, value in m.items()}
-    margin = first["steady_end_nm"] - load
+    member = _Member(criterion.percentile, joints, first, first["steady_end_nm"] - load)
     outcomes = []
-
-    def outcome(check, k, required, actual, met, message):
-        return _outcome(check, p, joints[k].joint, required, actual, met, message)
-
     if criterion.sustainable is not None:
-        k = int(np.argmin(margin))
-        sustainable = bool(margin[k] >= 0)
-        fails = count_or_none(first["failure_cycle"][k])
-        said = (
-            f"fails in cycle {fails} ({first['failure_time_s'][k]:.1f} s), margin "
-            f"{margin[k]:.3g} N·m"
-            if fails is not None
-            else f"sustains it, margin {margin[k]:.3g} N·m"
+        outcomes.append(_sustainable_outcome(member, criterion.sustainable))
+    outcomes += _shift_outcomes(member, criterion, task.cycle.required_cycles)
+    outcomes += _threshold_outcomes(member, criterion, task.model.fatigue_index)
+    if criterion.min_percent_capable is not None:
+        outcomes += population.capability_outcomes(criterion, capability)
+    return outcomes
+
+
+@dataclass(frozen=True)
+class _Member:
+    """The one member a criterion judges: its percentile, loaded joints, its metric per joint
+    (``first``: the member's row of each metric) and steady-state margin per joint [N·m].
+    The percentile is None only for a criterion of the whole population (just
+    ``min_percent_capable``), which judges no member's joint."""
+
+    percentile: float | None
+    joints: list[LoadedJoint]
+    first: dict
+    margin: np.ndarray
+
+    def outcome(self, check, k: int, required, actual, met, message) -> CriterionOutcome:
+        """A check's outcome at the member's ``k``-th joint."""
+        joint = self.joints[k].joint
+        return CriterionOutcome(
+            check=check,
+            percentile=self.percentile,
+            joint=joint,
+            required=required,
+            actual=actual,
+            met=bool(met),
+            message=f"{check} at percentile {self.percentile:g} %: {joint.replace('_', ' ')} "
+            f"{message}",
         )
-        outcomes.append(
-            outcome(
-                "sustainable",
-                k,
-                criterion.sustainable,
-                sustainable,
-                sustainable == criterion.sustainable,
-                said,
-            )
-        )
-    per_shift = first["completed_per_shift"]
-    k_shift = int(np.argmin(per_shift))
-    worst = int(per_shift[k_shift])  # finite: a shift is finite and every work bout > 0
+
+
+def _sustainable_outcome(member: _Member, wanted: bool) -> CriterionOutcome:
+    """``sustainable``: judged at the joint with the least margin."""
+    margin, first = member.margin, member.first
+    k = int(np.argmin(margin))
+    sustainable = bool(margin[k] >= 0)
+    fails = count_or_none(first["failure_cycle"][k])
+    said = (
+        f"fails in cycle {fails} ({first['failure_time_s'][k]:.1f} s), margin {margin[k]:.3g} N·m"
+        if fails is not None
+        else f"sustains it, margin {margin[k]:.3g} N·m"
+    )
+    return member.outcome("sustainable", k, wanted, sustainable, sustainable == wanted, said)
+
+
+def _shift_outcomes(
+    member: _Member, criterion: Criterion, required_cycles: int | None
+) -> list[CriterionOutcome]:
+    """``min_cycles_per_shift`` and ``complete_required_cycles``: judged at the joint that
+    completes the fewest cycles in a shift."""
+    per_shift = member.first["completed_per_shift"]
+    k = int(np.argmin(per_shift))
+    worst = int(per_shift[k])  # finite: a shift is finite and every work bout > 0
+    outcomes = []
     if criterion.min_cycles_per_shift is not None:
         need = criterion.min_cycles_per_shift
         outcomes.append(
-            outcome(
+            member.outcome(
                 "min_cycles_per_shift",
-                k_shift,
+                k,
                 need,
                 worst,
                 worst >= need,
@@ -123,26 +155,35 @@ def criterion_outcomes(
                 + ("" if worst >= need else f" ({need - worst} short)"),
             )
         )
-    if criterion.complete_required_cycles and task.cycle.required_cycles is not None:
-        need = task.cycle.required_cycles  # the schema refuses the check without it
+    if criterion.complete_required_cycles and required_cycles is not None:
+        need = required_cycles  # the schema refuses the check without it
         outcomes.append(
-            outcome(
+            member.outcome(
                 "complete_required_cycles",
-                k_shift,
+                k,
                 need,
                 worst,
                 worst >= need,
                 f"completes {worst} of the {need} required cycles in a shift",
             )
         )
+    return outcomes
+
+
+def _threshold_outcomes(
+    member: _Member, criterion: Criterion, fatigue_index: str
+) -> list[CriterionOutcome]:
+    """The :data:`_THRESHOLDS` checks the criterion sets, each at its worst joint."""
+    first = member.first
     quantities = {
         "fatigue_index": first[
-            "index_integral" if task.model.fatigue_index == "integral" else "index_initial_rate"
+            "index_integral" if fatigue_index == "integral" else "index_initial_rate"
         ],
-        "margin_nm": margin,
+        "margin_nm": member.margin,
         "endurance_s": first["endurance_s"],
         "relative_load": first["relative_load"],
     }
+    outcomes = []
     for check, quantity, bound, say in _THRESHOLDS:
         limit = getattr(criterion, check)
         if limit is None:
@@ -151,22 +192,8 @@ def criterion_outcomes(
         k = int(np.argmax(values) if bound == "max" else np.argmin(values))
         value = float(values[k])
         met = value <= limit if bound == "max" else value >= limit
-        outcomes.append(outcome(check, k, limit, bounded(value), met, say(value, limit)))
-    if criterion.min_percent_capable is not None:
-        outcomes += population.capability_outcomes(criterion, capability)
+        outcomes.append(member.outcome(check, k, limit, bounded(value), met, say(value, limit)))
     return outcomes
-
-
-def _outcome(check, percentile, joint, required, actual, met, message) -> CriterionOutcome:
-    return CriterionOutcome(
-        check=check,
-        percentile=percentile,
-        joint=joint,
-        required=required,
-        actual=actual,
-        met=bool(met),
-        message=f"{check} at percentile {percentile:g} %: {joint.replace('_', ' ')} {message}",
-    )
 
 
 def population_wanted(task: Task) -> bool:
