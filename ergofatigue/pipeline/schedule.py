@@ -27,26 +27,35 @@ from ergofatigue.taskfile import Task
 def schedule_fields(task: Task, path: str, pop: LoadedPopulation, metrics_nd: dict) -> dict:
     """The fields of :class:`ScheduleResult` for the task's cycle (validated by the caller)."""
     m = metrics_nd
-    required = task.cycle.required_cycles
-    load, strength = pop.load_nm, pop.strength_nm
-    worst_shift = m["completed_per_shift"].min(axis=1)
-    row_shifts = (
-        np.full(load.shape, np.inf)
-        if required is None
-        else schedule.shifts_needed(required, m["completed_per_shift"])
+    c = task.cycle
+    shifts = (
+        np.full(pop.load_nm.shape, np.inf)
+        if c.required_cycles is None
+        else schedule.shifts_needed(c.required_cycles, m["completed_per_shift"])
     )
-    # Shifts fall as cycles per shift rise: the member needs those of its worst joint.
-    member_shifts = row_shifts.max(axis=1)
-    # The limiting joint fails first; if none fails, it has the least relative margin.
-    relative_margin = (m["steady_end_nm"] - load) / strength
-    limiting = np.lexsort((relative_margin, m["failure_time_s"]), axis=1)[:, 0]
-    members = np.arange(len(pop.z))
-    sustainable = m["steady_end_nm"] >= load
-    rows = rows_of(
+    return {
+        "path": path,
+        "name": task.name,
+        "work_s": c.work_s,
+        "rest_s": c.rest_s,
+        "shift_s": c.shift_s,
+        "required_cycles": c.required_cycles,
+        "model": task.model,
+        "rows": _joint_rows(pop, m, shifts),
+        "notes": schedule_caveats(task),
+        "members": _member_rows(pop, m, shifts),
+    }
+
+
+def _joint_rows(pop: LoadedPopulation, m: dict, shifts: np.ndarray) -> list[dict]:
+    """One row per member and loaded joint: its verdict, margin, failure and cycle counts
+    (``shifts``: the shifts it needs for the required cycles, inf when none are required)."""
+    load = pop.load_nm
+    return rows_of(
         {
             **member_joint_columns(pop),
-            "strength_nm": flat(strength),
-            "sustainable": flat(sustainable),
+            "strength_nm": flat(pop.strength_nm),
+            "sustainable": flat(m["steady_end_nm"] >= load),
             "steady_start_nm": flat(m["steady_start_nm"]),
             "steady_end_nm": flat(m["steady_end_nm"]),
             "margin_nm": flat(m["steady_end_nm"] - load),
@@ -57,36 +66,34 @@ def schedule_fields(task: Task, path: str, pop: LoadedPopulation, metrics_nd: di
             "cycles_per_hour": bounded_values(m["cycles_per_hour"]),
             "cycles_per_shift": count_values(m["cycles_per_shift"]),
             "completed_per_shift": count_values(m["completed_per_shift"]),
-            "shifts_needed": count_values(row_shifts),
+            "shifts_needed": count_values(shifts),
         }
     )
-    c = task.cycle
-    return {
-        "path": path,
-        "name": task.name,
-        "work_s": c.work_s,
-        "rest_s": c.rest_s,
-        "shift_s": c.shift_s,
-        "required_cycles": required,
-        "model": task.model,
-        "rows": rows,
-        "notes": schedule_caveats(task),
-        "members": rows_of(
-            {
-                "percentile": pop.percentile.tolist(),
-                "z": pop.z.tolist(),
-                "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
-                "limiting_action": [pop.joints[k].action for k in limiting.tolist()],
-                "sustainable": sustainable.all(axis=1).tolist(),
-                "failure_cycle": count_values(m["failure_cycle"][members, limiting]),
-                "failure_time_s": bounded_values(m["failure_time_s"][members, limiting]),
-                "cycles_per_hour": bounded_values(m["cycles_per_hour"].min(axis=1)),
-                "cycles_per_shift": count_values(m["cycles_per_shift"].min(axis=1)),
-                "completed_per_shift": count_values(worst_shift),
-                "shifts_needed": count_values(member_shifts),
-            }
-        ),
-    }
+
+
+def _member_rows(pop: LoadedPopulation, m: dict, shifts: np.ndarray) -> list[dict]:
+    """One row per member, judged at its limiting joint (``shifts`` as in :func:`_joint_rows`)."""
+    load = pop.load_nm
+    # The limiting joint fails first; if none fails, it has the least relative margin.
+    relative_margin = (m["steady_end_nm"] - load) / pop.strength_nm
+    limiting = np.lexsort((relative_margin, m["failure_time_s"]), axis=1)[:, 0]
+    members = np.arange(len(pop.z))
+    return rows_of(
+        {
+            "percentile": pop.percentile.tolist(),
+            "z": pop.z.tolist(),
+            "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
+            "limiting_action": [pop.joints[k].action for k in limiting.tolist()],
+            "sustainable": (m["steady_end_nm"] >= load).all(axis=1).tolist(),
+            "failure_cycle": count_values(m["failure_cycle"][members, limiting]),
+            "failure_time_s": bounded_values(m["failure_time_s"][members, limiting]),
+            "cycles_per_hour": bounded_values(m["cycles_per_hour"].min(axis=1)),
+            "cycles_per_shift": count_values(m["cycles_per_shift"].min(axis=1)),
+            "completed_per_shift": count_values(m["completed_per_shift"].min(axis=1)),
+            # Shifts fall as cycles per shift rise: the member needs those of its worst joint.
+            "shifts_needed": count_values(shifts.max(axis=1)),
+        }
+    )
 
 
 def schedule_task(
