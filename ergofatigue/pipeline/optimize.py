@@ -267,18 +267,7 @@ def _evaluate(setup: _Setup, distances) -> _Evaluated:
             )
             members = population_at(joints, [setup.z], [setup.percentile], setup.path)
         except TaskFileError as error:
-            distance = float(np.asarray(distances)[i])
-            raise TaskFileError(
-                [
-                    Problem(
-                        p.path,
-                        p.field,
-                        f"{p.reason} (in the posture for distance {distance:.4g} m)",
-                        p.line,
-                    )
-                    for p in error.problems
-                ]
-            ) from None
+            raise _at_distance(error, float(np.asarray(distances)[i])) from None
         load, strength = members.load_nm[0], members.strength_nm[0]
         stress[i] = stress_index(load, strength)
         # Loaded joints the task leaves unjudged (``unevaluated``): out of the stress index.
@@ -300,6 +289,21 @@ def _evaluate(setup: _Setup, distances) -> _Evaluated:
     )
     return _Evaluated(
         postures, reasons, torque, relative, stress, by_joint, by_joint.sum(axis=1), unrated
+    )
+
+
+def _at_distance(error: TaskFileError, distance: float) -> TaskFileError:
+    """The task's problems with a candidate posture, each saying the distance it is for."""
+    return TaskFileError(
+        [
+            Problem(
+                p.path,
+                p.field,
+                f"{p.reason} (in the posture for distance {distance:.4g} m)",
+                p.line,
+            )
+            for p in error.problems
+        ]
     )
 
 
@@ -381,26 +385,10 @@ def optimize_task(
     refined = _refine(setup, grid, ok, best, float(values[best]), scale)
     band = _near_optimal(grid, values, refined)
     notes = _sweep_notes(grid, evaluated, ok, best)
-    opt_target = opt.target
     return OptimizeResult(
         version=__version__,
-        path=path,
-        name=task.name,
-        percentile=setup.percentile,
-        z=setup.z,
+        **_setup_fields(setup),
         weights=weights,
-        solver="planar" if setup.planar else "general",
-        solved_joints=list(PLANAR_JOINTS if setup.planar else GENERAL_JOINTS),
-        penalty=setup.penalty,
-        gain_g=DISCOMFORT_GAIN_G,
-        neutral_deg=setup.neutral_deg,
-        joint_limits_deg={j: JOINT_LIMITS_DEG[j] for j in JOINTS},
-        joint_weights=setup.joint_weights,
-        target_height_m=opt_target.height_m,
-        target_lateral_m=opt_target.lateral_m,
-        grip_offset_m=tuple(setup.grip_offset_m.tolist()),
-        upper_arm_length_m=setup.upper_arm_length_m,
-        tool_distance_m=setup.tool_distance_m,
         stress_max=s_max,
         discomfort_max=d_max,
         rows=rows,
@@ -414,6 +402,30 @@ def optimize_task(
         references=list(REFERENCES),
         provenance=[*strength_set_notes(task), *evaluate_caveats(task), *optimize_caveats()],
     )
+
+
+def _setup_fields(setup: _Setup) -> dict[str, Any]:
+    """The fields of :class:`OptimizeResult` that say what was searched: the task, the member,
+    the solver and the discomfort's parameters, the target and the arm."""
+    target = setup.optimize.target
+    return {
+        "path": setup.path,
+        "name": setup.task.name,
+        "percentile": setup.percentile,
+        "z": setup.z,
+        "solver": "planar" if setup.planar else "general",
+        "solved_joints": list(PLANAR_JOINTS if setup.planar else GENERAL_JOINTS),
+        "penalty": setup.penalty,
+        "gain_g": DISCOMFORT_GAIN_G,
+        "neutral_deg": setup.neutral_deg,
+        "joint_limits_deg": {j: JOINT_LIMITS_DEG[j] for j in JOINTS},
+        "joint_weights": setup.joint_weights,
+        "target_height_m": target.height_m,
+        "target_lateral_m": target.lateral_m,
+        "grip_offset_m": tuple(setup.grip_offset_m.tolist()),
+        "upper_arm_length_m": setup.upper_arm_length_m,
+        "tool_distance_m": setup.tool_distance_m,
+    }
 
 
 @dataclass(frozen=True)
