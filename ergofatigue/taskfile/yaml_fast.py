@@ -72,18 +72,10 @@ def quick_load(text: str, with_lines: bool = True) -> tuple[Any, KeyLines | None
     """Build a plain document straight from libyaml's events: mappings, lists and untagged
     scalars, no anchors, aliases, tags, merge keys or duplicate keys, at most
     :data:`MAX_DEPTH` deep and :data:`MAX_VALUES` values. It builds the same data and lines as
-    :mod:`~ergofatigue.taskfile.yaml_loading` about 3× faster (no nodes, no constructor machinery); on anything else it
-    raises :class:`NotPlain`.
+    :mod:`~ergofatigue.taskfile.yaml_loading` about 3× faster (no nodes, no constructor
+    machinery); on anything else it raises :class:`NotPlain`.
     ``with_lines=False`` skips the lines (``None``): they are only needed to report problems.
     """
-    # One loop over the events, with the state in locals and no helper calls: this loop is
-    # the measured fast path (see the module docstring); split up, it loses much of its lead.
-    mapping_start, sequence_start = yaml.MappingStartEvent, yaml.SequenceStartEvent
-    mapping_end, sequence_end, scalar = (
-        yaml.MappingEndEvent,
-        yaml.SequenceEndEvent,
-        yaml.ScalarEvent,
-    )
     try:
         parser = _Parser(text)
     except UnicodeError:  # lone surrogates: the loaders say what is wrong
@@ -95,69 +87,7 @@ def quick_load(text: str, with_lines: bool = True) -> tuple[Any, KeyLines | None
         start = get()
         if type(start) is not yaml.DocumentStartEvent or start.version or start.tags:
             raise NotPlain
-        key_lines: KeyLines = {}
-        # The innermost open collection (container, its lines or None, whether it is a list,
-        # the pending key of a mapping or _NO_KEY); the outer ones wait on the stack.
-        container: Any = None
-        lines: dict[Any, int] | None = None
-        is_list, key = False, _NO_KEY
-        stack: list[tuple[Any, Any, bool, Any]] = []
-        root: Any = _NO_KEY
-        values = 0
-        while True:
-            event: Any = get()
-            kind = type(event)
-            if kind is mapping_end or kind is sequence_end:
-                if key is not _NO_KEY:
-                    raise NotPlain  # a key without its value: not from libyaml, but be sure
-                if not stack:
-                    break
-                container, lines, is_list, key = stack.pop()
-                continue
-            if kind is scalar:
-                if event.anchor is not None or event.tag is not None:
-                    raise NotPlain  # anchors and explicit tags: the loaders' business
-                value, opened = event.value, False
-                if event.implicit[0]:  # plain, not quoted: maybe a number, bool or null
-                    rules = _IMPLICIT.get(value[:1])
-                    if rules is not None:
-                        value = _resolved(value, rules)
-            elif kind is mapping_start or kind is sequence_start:
-                if event.anchor is not None or (event.tag is not None and not event.implicit):
-                    raise NotPlain
-                if len(stack) >= MAX_DEPTH - 2:
-                    raise NotPlain  # the loaders refuse it, with their message and line
-                value, opened = ({} if kind is mapping_start else []), True
-            else:
-                raise NotPlain  # aliases; a document end inside a collection cannot happen
-            values += 1
-            if values > MAX_VALUES:
-                raise NotPlain  # the loaders refuse it, with their message
-            if root is _NO_KEY:
-                root = value
-                if not opened:
-                    break  # the document is one scalar
-            elif is_list:
-                if lines is not None:
-                    lines[len(container)] = event.start_mark.line + 1
-                container.append(value)
-            elif key is _NO_KEY:  # a key: a scalar, not seen before
-                if opened or value in container:
-                    raise NotPlain
-                key = value
-                if lines is not None:
-                    lines[value] = event.start_mark.line + 1
-                continue
-            else:
-                container[key] = value
-                key = _NO_KEY
-            if opened:
-                if container is not None:
-                    stack.append((container, lines, is_list, key))
-                container, is_list, key = value, kind is sequence_start, _NO_KEY
-                lines = {} if with_lines else None
-                if lines is not None:
-                    key_lines[id(value)] = lines
+        root, key_lines = _document(get, with_lines)
         if type(get()) is not yaml.DocumentEndEvent or type(get()) is not yaml.StreamEndEvent:
             raise NotPlain  # more than one document
         return root, key_lines if with_lines else None
@@ -170,4 +100,77 @@ def quick_load(text: str, with_lines: bool = True) -> tuple[Any, KeyLines | None
 _NO_KEY = object()
 
 
-_NO_KEY = object()
+def _document(get, with_lines: bool) -> tuple[Any, KeyLines]:
+    """The root value of one document and the lines of its keys and items, from the events
+    ``get`` returns after the document's start."""
+    # One loop over the events with the state in locals: the measured fast path (module
+    # docstring). Its one call per event (_value) measured no slower than the inlined loop.
+    mapping_end, sequence_end = yaml.MappingEndEvent, yaml.SequenceEndEvent
+    key_lines: KeyLines = {}
+    # The innermost open collection (container, its lines or None, whether it is a list, the
+    # pending key of a mapping or _NO_KEY); the outer ones wait on the stack.
+    container: Any = None
+    lines: dict[Any, int] | None = None
+    is_list, key = False, _NO_KEY
+    stack: list[tuple[Any, Any, bool, Any]] = []
+    root: Any = _NO_KEY
+    values = 0
+    while True:
+        event: Any = get()
+        kind = type(event)
+        if kind is mapping_end or kind is sequence_end:
+            if key is not _NO_KEY:
+                raise NotPlain  # a key without its value: not from libyaml, but be sure
+            if not stack:
+                return root, key_lines
+            container, lines, is_list, key = stack.pop()
+            continue
+        value, opened = _value(event, kind, len(stack))
+        values += 1
+        if values > MAX_VALUES:
+            raise NotPlain  # the loaders refuse it, with their message
+        if root is _NO_KEY:
+            root = value
+            if not opened:
+                return root, key_lines  # the document is one scalar
+        elif is_list:
+            if lines is not None:
+                lines[len(container)] = event.start_mark.line + 1
+            container.append(value)
+        elif key is _NO_KEY:  # a key: a scalar, not seen before
+            if opened or value in container:
+                raise NotPlain
+            key = value
+            if lines is not None:
+                lines[value] = event.start_mark.line + 1
+            continue
+        else:
+            container[key] = value
+            key = _NO_KEY
+        if opened:
+            if container is not None:
+                stack.append((container, lines, is_list, key))
+            container, is_list, key = value, kind is yaml.SequenceStartEvent, _NO_KEY
+            lines = {} if with_lines else None
+            if lines is not None:
+                key_lines[id(value)] = lines
+
+
+def _value(event: Any, kind: type, depth: int) -> tuple[Any, bool]:
+    """The value an event opens or holds, and whether it opens a collection."""
+    if kind is yaml.ScalarEvent:
+        if event.anchor is not None or event.tag is not None:
+            raise NotPlain  # anchors and explicit tags: the loaders' business
+        value = event.value
+        if event.implicit[0]:  # plain, not quoted: maybe a number, bool or null
+            rules = _IMPLICIT.get(value[:1])
+            if rules is not None:
+                return _resolved(value, rules), False
+        return value, False
+    if kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+        if event.anchor is not None or (event.tag is not None and not event.implicit):
+            raise NotPlain
+        if depth >= MAX_DEPTH - 2:
+            raise NotPlain  # the loaders refuse it, with their message and line
+        return ({} if kind is yaml.MappingStartEvent else []), True
+    raise NotPlain  # aliases; a document end inside a collection cannot happen

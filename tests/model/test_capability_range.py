@@ -52,9 +52,11 @@ def test_independent_is_the_low_end(verdict, joints):
 
 @pytest.mark.slow
 def test_independent_joints_agree_with_sampled_workers():
-    """10⁶ workers whose joints draw their own strength and k: the share within 4 SE."""
+    """2·10⁵ workers whose joints draw their own strength and k: the share within 4 SE (the
+    tolerance follows the sample; 10⁶ workers took 14 s of root finding for a 2.2× tighter
+    bound)."""
     rng = np.random.default_rng(19)
-    n = 1_000_000
+    n = 200_000
     passed = np.ones(n, dtype=bool)
     result = percent_capable(SPREAD, "cycles", JOB)
     for j in SPREAD:
