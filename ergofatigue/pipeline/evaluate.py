@@ -64,21 +64,7 @@ def evaluate_many(items: Sequence[tuple[Task, str]]) -> list[TaskResult | TaskFi
                 path,
                 None if index not in torques else dict(zip(JOINTS, torques[index], strict=True)),
             )
-            # A criterion without a percentile (min_percent_capable only) judges no member:
-            # it gets the median's metrics, which none of its checks reads. A member the
-            # population has already is not computed twice.
-            criteria, policy = acceptance(task, pop)
-            judged: list[int | LoadedPopulation] = []
-            for c in criteria:
-                if policy == "built-in":  # the weakest member, a row the population has
-                    judged.append(int(np.argmin(pop.percentile)))
-                    continue
-                p = c.percentile or 50.0
-                z = z_of_percentile(p)
-                same = np.flatnonzero((pop.percentile == p) & (pop.z == z))
-                judged.append(
-                    int(same[0]) if same.size else population_at(pop.joints, [z], [p], path)
-                )
+            criteria, policy, judged = _judged(task, path, pop)
         except TaskFileError as error:
             results[index] = error
             continue
@@ -106,6 +92,27 @@ def evaluate_many(items: Sequence[tuple[Task, str]]) -> list[TaskResult | TaskFi
     return results  # type: ignore[return-value]
 
 
+def _judged(
+    task: Task, path: str, pop: LoadedPopulation
+) -> tuple[tuple[Criterion, ...], Policy, list[int | LoadedPopulation]]:
+    """The task's acceptance criteria, their policy and, per criterion, the member it judges:
+    a row of ``pop`` or a member of its own (a percentile the population lacks)."""
+    # A criterion without a percentile (min_percent_capable only) judges no member: it gets
+    # the median's metrics, which none of its checks reads. A member the population has
+    # already is not computed twice.
+    criteria, policy = acceptance(task, pop)
+    judged: list[int | LoadedPopulation] = []
+    for c in criteria:
+        if policy == "built-in":  # the weakest member, a row the population has
+            judged.append(int(np.argmin(pop.percentile)))
+            continue
+        p = c.percentile or 50.0
+        z = z_of_percentile(p)
+        same = np.flatnonzero((pop.percentile == p) & (pop.z == z))
+        judged.append(int(same[0]) if same.size else population_at(pop.joints, [z], [p], path))
+    return criteria, policy, judged
+
+
 def _with_endurance_model(task: Task, pop: LoadedPopulation, m: dict) -> dict:
     if task.model.endurance_model == "ma":
         return m
@@ -127,24 +134,6 @@ def _task_result(
     policy: Policy,
     criteria_metrics: list[dict],
 ) -> TaskResult:
-    m = metrics_nd
-    index = m["index_integral" if task.model.fatigue_index == "integral" else "index_initial_rate"]
-    _, per_joint = spreaders(pop)
-    rows = rows_of(
-        {
-            **member_joint_columns(pop),
-            "torque_signed_nm": per_joint("torque_signed_nm"),
-            "strength_nm": flat(pop.strength_nm),
-            "relative_load": flat(m["relative_load"]),
-            "endurance_s": bounded_values(m["endurance_s"]),
-            "fatigue_index": bounded_values(index),
-            "recovery_s": flat(m["recovery_s"]),
-            "cycles": count_values(m["cycles"]),
-        }
-    )
-    # The limiting joint of a member has the shortest endurance.
-    limiting = np.argmin(m["endurance_s"], axis=1)
-    members = np.arange(len(pop.z))
     capability = None
     if population_wanted(task):
         capability = population.task_capability(task, path, pop.joints)
@@ -156,24 +145,9 @@ def _task_result(
             "source": task.source,
             "cycle": task.cycle,
             "model": task.model,
-            "torque_source": (
-                "explicit"
-                if task.torques_nm is not None
-                else "arm model"
-                if pop.motion is None
-                else "recording (peak load)"
-            ),
-            "rows": rows,
-            "members": rows_of(
-                {
-                    "percentile": pop.percentile.tolist(),
-                    "z": pop.z.tolist(),
-                    "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
-                    "limiting_action": [pop.joints[k].action for k in limiting.tolist()],
-                    "endurance_s": bounded_values(m["endurance_s"][members, limiting]),
-                    "cycles": count_values(m["cycles"][members, limiting]),
-                }
-            ),
+            "torque_source": _torque_source(task, pop),
+            "rows": _joint_rows(task, pop, metrics_nd),
+            "members": _member_rows(pop, metrics_nd),
             "notes": [
                 *pop.notes,
                 *strength_set_notes(task),
@@ -190,5 +164,46 @@ def _task_result(
             "unevaluated": [{"action": a, "torque_nm": t} for a, t in pop.unevaluated],
             "capability": capability,
             "motion": pop.motion,
+        }
+    )
+
+
+def _torque_source(task: Task, pop: LoadedPopulation) -> str:
+    if task.torques_nm is not None:
+        return "explicit"
+    return "arm model" if pop.motion is None else "recording (peak load)"
+
+
+def _joint_rows(task: Task, pop: LoadedPopulation, m: dict) -> list[dict]:
+    """One row per member and loaded joint: load, strength, endurance, fatigue index (the
+    task's kind), recovery and cycles."""
+    index = m["index_integral" if task.model.fatigue_index == "integral" else "index_initial_rate"]
+    _, per_joint = spreaders(pop)
+    return rows_of(
+        {
+            **member_joint_columns(pop),
+            "torque_signed_nm": per_joint("torque_signed_nm"),
+            "strength_nm": flat(pop.strength_nm),
+            "relative_load": flat(m["relative_load"]),
+            "endurance_s": bounded_values(m["endurance_s"]),
+            "fatigue_index": bounded_values(index),
+            "recovery_s": flat(m["recovery_s"]),
+            "cycles": count_values(m["cycles"]),
+        }
+    )
+
+
+def _member_rows(pop: LoadedPopulation, m: dict) -> list[dict]:
+    """One row per member, at its limiting joint: the one with the shortest endurance."""
+    limiting = np.argmin(m["endurance_s"], axis=1)
+    members = np.arange(len(pop.z))
+    return rows_of(
+        {
+            "percentile": pop.percentile.tolist(),
+            "z": pop.z.tolist(),
+            "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
+            "limiting_action": [pop.joints[k].action for k in limiting.tolist()],
+            "endurance_s": bounded_values(m["endurance_s"][members, limiting]),
+            "cycles": count_values(m["cycles"][members, limiting]),
         }
     )
