@@ -300,24 +300,43 @@ def _link_wrench(mass, ms_z, j_transverse, j_axial, w, wd, a):
     return force, moment
 
 
-def _rnea_block(q, qd, qdd, bodies, minus_gravity, force_env, moment_env, force_axial):
-    """Joint torques for one block of frames; q, qd, qdd are (5, n) arrays (n may be 1)."""
-    (m3, ms3, jt3, ja3, py3), (m5, ms5, jt5, ja5, d_tool) = bodies
+def _rotations(q):
+    """Per joint, the terms ``(c, s, ss, sc, sa)`` of ``j-1R_j`` that :func:`_to_child` and
+    :func:`_to_parent` take, for q a (5, n) array; ``ss = sa·s`` and ``sc = sa·c``."""
     theta = q + DH_THETA_INI_RAD[:, None]
     cos_t = np.cos(theta)
     sin_t = np.sin(theta)
-    sa = _SA
-    c = [cos_t[j] for j in range(5)]
-    s = [sin_t[j] for j in range(5)]
-    ss = [s[j] if sa[j] > 0.0 else -s[j] for j in range(5)]
-    sc = [c[j] if sa[j] > 0.0 else -c[j] for j in range(5)]
-    rot = [(c[j], s[j], ss[j], sc[j], sa[j]) for j in range(5)]
-    qd = [qd[j] for j in range(5)]
-    qdd = [qdd[j] for j in range(5)]
+    rot = []
+    for j, sa in enumerate(_SA):
+        c, s = cos_t[j], sin_t[j]
+        # sa = ±1, so sa·s and sa·c are a sign flip of s and c rather than a product.
+        rot.append((c, s, s if sa > 0.0 else -s, c if sa > 0.0 else -c, sa))
+    return rot
 
-    # Forward recursion [2]: angular velocity w, angular acceleration wd and the acceleration a
-    # of each frame origin, in that frame. Gravity enters as a base acceleration a0 = -g, which
-    # gives every link its weight without a separate gravity term.
+
+def _outward_recursion(rot, qd, qdd, bodies, minus_gravity, force_env, moment_env):
+    """Forward (outward) recursion of [2]: the Newton–Euler wrenches of links 3 and 5.
+
+    From the base outward, each frame j gets its angular velocity ``ω_j``, angular
+    acceleration ``ω̇_j`` and origin acceleration ``a_j``, all in frame j ([2]'s outward
+    equations in modified DH notation, joints revolute):
+
+    * ``ω_j = jR_{j-1}·ω_{j-1} + q̇_j·z``
+    * ``ω̇_j = jR_{j-1}·ω̇_{j-1} + q̈_j·z + (jR_{j-1}·ω_{j-1}) × (q̇_j·z)``
+    * ``a_j = jR_{j-1}·(a_{j-1} + ω̇_{j-1} × P_j + ω_{j-1} × (ω_{j-1} × P_j))``
+
+    Gravity enters as a base acceleration ``a_0 = -g``, which gives every link its weight
+    without a separate gravity term. The environment's force and moment on the hand are
+    carried along to frame 5 with the same rotations.
+
+    Returns
+    -------
+    tuple
+        ``(force3, moment3), (force5, moment5), force_env, moment_env``: link 3's and link 5's
+        :func:`_link_wrench` in their own frames, and the hand's external force and moment
+        in frame 5 (``None`` where not given).
+    """
+    (m3, ms3, jt3, ja3, py3), (m5, ms5, jt5, ja5, _) = bodies
     w = (0.0, 0.0, qd[0])
     wd = (0.0, 0.0, qdd[0])
     a = _to_child(minus_gravity, *rot[0])
@@ -336,7 +355,6 @@ def _rnea_block(q, qd, qdd, bodies, minus_gravity, force_env, moment_env, force_
         w_in = _to_child(w, *rot[j])
         wd_in = _to_child(wd, *rot[j])
         w = (w_in[0], w_in[1], w_in[2] + qd[j])
-        # wd_j = jR_{j-1}·wd_{j-1} + qdd_j·z + (jR_{j-1}·w_{j-1}) × (qd_j·z)
         wd = (wd_in[0] + w_in[1] * qd[j], wd_in[1] - w_in[0] * qd[j], wd_in[2] + qdd[j])
         a = _to_child(a, *rot[j])
         if f_env is not None:
@@ -344,12 +362,31 @@ def _rnea_block(q, qd, qdd, bodies, minus_gravity, force_env, moment_env, force_
         if n_env is not None:
             n_env = _to_child(n_env, *rot[j])
         if j == 2:
-            force3, moment3 = _link_wrench(m3, ms3, jt3, ja3, w, wd, a)
-    force5, moment5 = _link_wrench(m5, ms5, jt5, ja5, w, wd, a)
+            wrench3 = _link_wrench(m3, ms3, jt3, ja3, w, wd, a)
+    return wrench3, _link_wrench(m5, ms5, jt5, ja5, w, wd, a), f_env, n_env
 
-    # Backward recursion [2]: f_j, n_j = force and moment of link j-1 on link j at origin j.
-    # The environment's wrench on the hand enters with a minus sign ([2] adds the wrench the
-    # link exerts on the environment). The axial force acts along +z5 through the elbow.
+
+def _inward_recursion(rot, wrench3, wrench5, f_env, n_env, force_axial, py3, d_tool):
+    """Backward (inward) recursion of [2]: joint torques from the link wrenches.
+
+    From the hand inward, ``f_j`` and ``n_j`` are the force and moment link j-1 exerts on
+    link j at origin j, in frame j ([2]'s inward equations):
+
+    * ``f_j = F_j + jR_{j+1}·f_{j+1}``
+    * ``n_j = N_j + jR_{j+1}·n_{j+1} + P_{j+1} × (jR_{j+1}·f_{j+1})``
+    * ``τ_j = n_j · z_j``
+
+    Links 1, 2 and 4 are massless (no F, N) and only P3 ≠ 0. At link 5 the environment's
+    force (at the tool point (0, 0, -d)) and moment on the hand, in frame 5, enter with a
+    minus sign ([2] adds the wrench the link exerts on the environment); the axial force acts
+    along +z5 through the elbow.
+
+    Returns
+    -------
+    tuple of five arrays
+        ``τ1..τ5`` [N·m] about +z_j.
+    """
+    (force3, moment3), (force5, moment5) = wrench3, wrench5
     f5 = [force5[0], force5[1], force5[2] - force_axial]
     n5 = list(moment5)
     if f_env is not None:
@@ -358,27 +395,38 @@ def _rnea_block(q, qd, qdd, bodies, minus_gravity, force_env, moment_env, force_
         n5 = [n5[0] - d_tool * f_env[1], n5[1] + d_tool * f_env[0], n5[2]]
     if n_env is not None:
         n5 = [n5[0] - n_env[0], n5[1] - n_env[1], n5[2] - n_env[2]]
-    tau5 = n5[2]
 
     f4 = _to_parent(f5, *rot[4])
     n4 = _to_parent(n5, *rot[4])
-    tau4 = n4[2]
 
     f4_in3 = _to_parent(f4, *rot[3])
     n4_in3 = _to_parent(n4, *rot[3])
     f3 = (force3[0] + f4_in3[0], force3[1] + f4_in3[1], force3[2] + f4_in3[2])
     n3 = (moment3[0] + n4_in3[0], moment3[1] + n4_in3[1], moment3[2] + n4_in3[2])
-    tau3 = n3[2]
 
     f3_in2 = _to_parent(f3, *rot[2])
     n3_in2 = _to_parent(n3, *rot[2])
     # n2 = 2R3·n3 + P3 × (2R3·f3) with P3 = (0, py3, 0).
     n2 = (n3_in2[0] + py3 * f3_in2[2], n3_in2[1], n3_in2[2] - py3 * f3_in2[0])
-    tau2 = n2[2]
 
     # P2 = 0, so n1 = 1R2·n2; only its z component is needed.
-    tau1 = ss[1] * n2[0] + sc[1] * n2[1]
-    return tau1, tau2, tau3, tau4, tau5
+    _, _, ss1, sc1, _ = rot[1]
+    tau1 = ss1 * n2[0] + sc1 * n2[1]
+    return tau1, n2[2], n3[2], n4[2], n5[2]
+
+
+def _rnea_block(q, qd, qdd, bodies, minus_gravity, force_env, moment_env, force_axial):
+    """Joint torques for one block of frames; q, qd, qdd are (5, n) arrays (n may be 1).
+
+    The recursive Newton–Euler algorithm of [2]: :func:`_outward_recursion` then
+    :func:`_inward_recursion`, both with the rotations of :func:`_rotations`.
+    """
+    rot = _rotations(q)
+    wrench3, wrench5, f_env, n_env = _outward_recursion(
+        rot, list(qd), list(qdd), bodies, minus_gravity, force_env, moment_env
+    )
+    (*_, py3), (*_, d_tool) = bodies
+    return _inward_recursion(rot, wrench3, wrench5, f_env, n_env, force_axial, py3, d_tool)
 
 
 def _body_parameters(segments, tool_distance_m, held_mass_kg):
