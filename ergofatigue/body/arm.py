@@ -162,6 +162,28 @@ def _per_frame_count(value, name: str) -> int | None:
     return len(value)
 
 
+def _per_frame_counts(
+    segments, tool_distance_m, held_mass_kg, force_along_forearm_n
+) -> dict[str, int | None]:
+    """Per arm parameter of :func:`inverse_dynamics`, its number of per-frame values, ``None``
+    for one value for every frame (an :class:`ArmSegments`, a scalar); ValueError otherwise."""
+    return {
+        "segments": None if isinstance(segments, ArmSegments) else len(segments),
+        "tool_distance_m": _per_frame_count(tool_distance_m, "tool_distance_m"),
+        "held_mass_kg": _per_frame_count(held_mass_kg, "held_mass_kg"),
+        "force_along_forearm_n": _per_frame_count(force_along_forearm_n, "force_along_forearm_n"),
+    }
+
+
+def _hand_wrench(force_on_hand_base_n, moment_on_hand_base_nm) -> dict:
+    """The external force and moment on the hand that were given, by parameter name."""
+    given = {
+        "force_on_hand_base_n": force_on_hand_base_n,
+        "moment_on_hand_base_nm": moment_on_hand_base_nm,
+    }
+    return {name: value for name, value in given.items() if value is not None}
+
+
 def _as_rows(values, name: str, width: int) -> np.ndarray:
     """``values`` as a float64 array of shape (n, width), n ≥ 1; ValueError otherwise."""
     array = np.asarray(values, dtype=np.float64)
@@ -553,21 +575,14 @@ def inverse_dynamics(
     ]
     batched = [np.ndim(v) == 2 for v in (q_rad, qd_rad_s, qdd_rad_s2)]
     wrench = {}
-    for name, value in (
-        ("force_on_hand_base_n", force_on_hand_base_n),
-        ("moment_on_hand_base_nm", moment_on_hand_base_nm),
-    ):
-        if value is not None:
-            wrench[name] = _as_rows(value, name, 3).T  # (3, 1) or (3, N)
-            batched.append(np.ndim(value) == 2)
+    for name, value in _hand_wrench(force_on_hand_base_n, moment_on_hand_base_nm).items():
+        wrench[name] = _as_rows(value, name, 3).T  # (3, 1) or (3, N)
+        batched.append(np.ndim(value) == 2)
     per_arm = [
         n
-        for n in (
-            None if isinstance(segments, ArmSegments) else len(segments),
-            _per_frame_count(tool_distance_m, "tool_distance_m"),
-            _per_frame_count(held_mass_kg, "held_mass_kg"),
-            _per_frame_count(force_along_forearm_n, "force_along_forearm_n"),
-        )
+        for n in _per_frame_counts(
+            segments, tool_distance_m, held_mass_kg, force_along_forearm_n
+        ).values()
         if n is not None
     ]
     batched += [True] * len(per_arm)
@@ -648,24 +663,15 @@ def inverse_dynamics_rows(
     for name, value in zip(("q_rad", "qd_rad_s", "qdd_rad_s2"), rows, strict=True):
         if value.ndim != 2 or value.shape[0] != 5:
             raise ValueError(f"{name}: expected shape (5, N), got {value.shape}")
-    per_frame = {
-        "segments": None if isinstance(segments, ArmSegments) else len(segments),
-        "tool_distance_m": _per_frame_count(tool_distance_m, "tool_distance_m"),
-        "held_mass_kg": _per_frame_count(held_mass_kg, "held_mass_kg"),
-        "force_along_forearm_n": _per_frame_count(force_along_forearm_n, "force_along_forearm_n"),
-    }
+    per_frame = _per_frame_counts(segments, tool_distance_m, held_mass_kg, force_along_forearm_n)
     wrench = {}
-    for name, value in (
-        ("force_on_hand_base_n", force_on_hand_base_n),
-        ("moment_on_hand_base_nm", moment_on_hand_base_nm),
-    ):
-        if value is not None:
-            array = np.asarray(value, dtype=np.float64)
-            # A constant vector as (3, 1): it broadcasts in the kernel like the other rows.
-            array = array.reshape(3, 1) if array.shape == (3,) else array
-            if array.ndim != 2 or array.shape[0] != 3:
-                raise ValueError(f"{name}: expected shape (3,) or (3, N), got {array.shape}")
-            wrench[name] = array
+    for name, value in _hand_wrench(force_on_hand_base_n, moment_on_hand_base_nm).items():
+        array = np.asarray(value, dtype=np.float64)
+        # A constant vector as (3, 1): it broadcasts in the kernel like the other rows.
+        array = array.reshape(3, 1) if array.shape == (3,) else array
+        if array.ndim != 2 or array.shape[0] != 3:
+            raise ValueError(f"{name}: expected shape (3,) or (3, N), got {array.shape}")
+        wrench[name] = array
     # N is q_rad's frames; inputs of one column (constants) broadcast (N may be 0).
     others = [r.shape[1] for r in rows] + [w.shape[1] for w in wrench.values()]
     others += [c for c in per_frame.values() if c is not None]
