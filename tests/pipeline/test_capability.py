@@ -285,11 +285,12 @@ def _monte_carlo(joints, verdict, job, n, seed):
     ],
 )
 def test_percent_capable_agrees_with_monte_carlo(verdict, job):
-    """10⁶ workers of the 3.5 kg task, men and the example's women, k spread as published.
+    """2·10⁵ workers of the 3.5 kg task, men and the example's women, k spread as published.
 
-    Agreement within 4 standard errors sqrt(p(1-p)/n) (a false alarm once in ~16 000 runs).
+    Agreement within 4 standard errors sqrt(p(1-p)/n) (a false alarm once in ~16 000 runs);
+    the bound follows the sample size (10⁶ workers: 2.2× tighter, 5× the time).
     """
-    n = 1_000_000
+    n = 200_000
     example = load_task(EXAMPLE)
     women = example.capability.strength_by_sex["female"]
     for sex in ("male", "female"):

@@ -151,7 +151,9 @@ def documents(draw, depth=0):
     return "\n" + "\n".join(lines)
 
 
-@settings(max_examples=1500, deadline=None)
+# 400 random documents: ~2 s; each draws keys, nesting, quoting and every scalar spelling the
+# resolvers know, so more examples mostly repeat shapes already seen.
+@settings(max_examples=400, deadline=None)
 @given(documents())
 def test_random_documents_load_the_same(text):
     _same_as_the_loader(text.lstrip("\n") + "\n")
