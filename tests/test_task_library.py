@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from ergofatigue import evaluate, load_task
-from tests.conftest import TASKS, run_cli
+from tests.conftest import TASKS, run_in_process
 
 LIBRARY = TASKS / "library"
 FAILING = LIBRARY / "failing-examples"
@@ -111,7 +111,7 @@ def test_every_failing_example_misses_a_criterion(path, results):
 
 @pytest.mark.parametrize("folder", PASSING_FOLDERS, ids=_id)
 def test_cli_exits_0_on_a_passing_folder(folder):
-    done = run_cli("evaluate", folder, "--format", "json")
+    done = run_in_process("evaluate", folder, "--format", "json")
     assert done.returncode == 0, done.stderr.decode()
     report = json.loads(done.stdout)
     assert not report["errors"]
@@ -120,13 +120,13 @@ def test_cli_exits_0_on_a_passing_folder(folder):
 
 
 def test_cli_exits_1_on_the_failing_examples():
-    done = run_cli("evaluate", FAILING)
+    done = run_in_process("evaluate", FAILING)
     assert done.returncode == 1, done.stderr.decode()
     assert "NOT MET" in done.stdout.decode()
 
 
 def test_cli_exits_1_on_the_whole_library():
-    done = run_cli("evaluate", LIBRARY, "--format", "csv")
+    done = run_in_process("evaluate", LIBRARY, "--format", "csv")
     assert done.returncode == 1, done.stderr.decode()
     # Why, on stderr: one line per unmet criterion, all of them in the failing examples.
     lines = done.stderr.decode().splitlines()

@@ -30,7 +30,7 @@ from ergofatigue.pipeline.evaluate import evaluate
 from ergofatigue.pipeline.loading import static_arm_torques_nm
 from ergofatigue.taskfile import load_task, task_from_data
 from ergofatigue.taskfile.schema import Posture
-from tests.conftest import TASKS, run_cli
+from tests.conftest import TASKS, run_in_process
 
 SWEEP = TASKS / "examples" / "drilling-distance-sweep.yaml"
 SEGMENTS = arm_segments(70.0, 1.70)
@@ -410,13 +410,13 @@ def test_bad_optimize_sections_are_refused(change, field, words):
 
 # ------------------------------------------------------------------------- command line
 def test_cli_optimize_json_csv_and_output(tmp_path):
-    done = run_cli("optimize", SWEEP, "--format", "json")
+    done = run_in_process("optimize", SWEEP, "--format", "json")
     assert done.returncode == 0, done.stderr.decode()
     document = json.loads(done.stdout)
     assert document["tool"] == "ergofatigue" and document["weights"] == [1.0, 1.0]
     assert document["optimum"]["reachable"] and len(document["pareto"]) == 11
     out = tmp_path / "sweep.csv"
-    done = run_cli("optimize", SWEEP, "--format", "csv", "--weights", "2,1", "--output", out)
+    done = run_in_process("optimize", SWEEP, "--format", "csv", "--weights", "2,1", "--output", out)
     assert done.returncode == 0, done.stderr.decode()
     lines = out.read_text().splitlines()
     assert lines[0].startswith("distance_m,reachable,reason,shoulder_flexion_deg")
@@ -425,11 +425,11 @@ def test_cli_optimize_json_csv_and_output(tmp_path):
 
 
 def test_cli_optimize_table_and_markdown():
-    done = run_cli("optimize", SWEEP, "--format", "markdown", "--pareto-points", "3")
+    done = run_in_process("optimize", SWEEP, "--format", "markdown", "--pareto-points", "3")
     assert done.returncode == 0, done.stderr.decode()
     text = done.stdout.decode()
     assert "### Pareto front" in text and "| Distance [m] |" in text
-    table = run_cli("optimize", SWEEP)
+    table = run_in_process("optimize", SWEEP)
     assert table.returncode == 0 and "◀ best" in table.stdout.decode()
 
 
@@ -442,13 +442,13 @@ def test_cli_optimize_table_and_markdown():
     ],
 )
 def test_cli_optimize_bad_options_exit_2(args, words):
-    done = run_cli("optimize", SWEEP, *args)
+    done = run_in_process("optimize", SWEEP, *args)
     assert done.returncode == 2
     assert words in done.stderr.decode()
 
 
 def test_cli_optimize_needs_an_optimize_section():
-    done = run_cli("optimize", TASKS / "drilling-3.5kg.yaml")
+    done = run_in_process("optimize", TASKS / "drilling-3.5kg.yaml")
     assert done.returncode == 2
     assert "optimize: required by the optimize command" in done.stderr.decode()
 
