@@ -12,7 +12,8 @@ Every case must end in one of two ways: a validated task whose evaluation (and i
 with finite numbers only, or :class:`ergofatigue.errors.TaskFileError` whose problems each render
 as one line naming the file, in plain words. Any other exception, a runtime warning (pytest
 turns warnings into errors) or a case slower than the deadline is a failure; a hang is cut off
-by an alarm. ``ERGOFATIGUE_FUZZ_SCALE=10`` runs ten times as many cases.
+by an alarm. The cases are derandomized (the same every run) and sized to a few seconds of the
+suite; ``ERGOFATIGUE_FUZZ_SCALE=10`` runs ten times as many, with fresh randomness each run.
 """
 
 from __future__ import annotations
@@ -435,7 +436,7 @@ def mutated_data(draw):
     return str(path), data
 
 
-@fuzz_settings(1500)
+@fuzz_settings(600)
 @given(mutated_data())
 def test_mutated_data_evaluates_or_is_a_task_file_error(case):
     path, data = case  # the seed's path: files it refers to (CSV tables) resolve beside it
@@ -536,7 +537,7 @@ def mutated_text(draw):
     return str(path), "".join(lines)
 
 
-@fuzz_settings(1000)
+@fuzz_settings(400)
 @given(mutated_text())
 def test_mutated_yaml_text_evaluates_or_is_a_task_file_error(case):
     path, text = case
@@ -572,7 +573,7 @@ def fuzz_file(tmp_path_factory):
     return tmp_path_factory.mktemp("fuzz") / "fuzz.yaml"
 
 
-@fuzz_settings(500)
+@fuzz_settings(300)
 @given(raw=mutated_bytes())
 def test_injected_bytes_evaluate_or_are_a_task_file_error(fuzz_file, raw):
     fuzz_file.write_bytes(raw)
