@@ -18,6 +18,7 @@ from ergofatigue.pipeline.metrics import (
     bounded_values,
     count_values,
     flat,
+    member_columns,
     member_joint_columns,
     metrics_of_blocks,
     rows_of,
@@ -199,10 +200,7 @@ def _member_rows(pop: LoadedPopulation, m: dict) -> list[dict]:
     members = np.arange(len(pop.z))
     return rows_of(
         {
-            "percentile": pop.percentile.tolist(),
-            "z": pop.z.tolist(),
-            "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
-            "limiting_action": [pop.joints[k].action for k in limiting.tolist()],
+            **member_columns(pop, limiting),
             "endurance_s": bounded_values(m["endurance_s"][members, limiting]),
             "cycles": count_values(m["cycles"][members, limiting]),
         }

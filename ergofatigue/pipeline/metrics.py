@@ -122,6 +122,18 @@ def member_joint_columns(pop: LoadedPopulation) -> dict[str, list]:
     }
 
 
+def member_columns(pop: LoadedPopulation, limiting: np.ndarray) -> dict[str, list]:
+    """The columns that name a member's row: percentile, z, and the joint and action that
+    limit it (``limiting``: the index of that joint, per member)."""
+    joints = [pop.joints[k] for k in limiting.tolist()]
+    return {
+        "percentile": pop.percentile.tolist(),
+        "z": pop.z.tolist(),
+        "limiting_joint": [joint.joint for joint in joints],
+        "limiting_action": [joint.action for joint in joints],
+    }
+
+
 def rows_of(columns: dict[str, list]) -> list[dict]:
     """Row dicts from equal-length columns."""
     keys = list(columns)

@@ -15,6 +15,7 @@ from ergofatigue.pipeline.metrics import (
     bounded_values,
     count_values,
     flat,
+    member_columns,
     member_joint_columns,
     metrics_of_blocks,
     rows_of,
@@ -80,10 +81,7 @@ def _member_rows(pop: LoadedPopulation, m: dict, shifts: np.ndarray) -> list[dic
     members = np.arange(len(pop.z))
     return rows_of(
         {
-            "percentile": pop.percentile.tolist(),
-            "z": pop.z.tolist(),
-            "limiting_joint": [pop.joints[k].joint for k in limiting.tolist()],
-            "limiting_action": [pop.joints[k].action for k in limiting.tolist()],
+            **member_columns(pop, limiting),
             "sustainable": (m["steady_end_nm"] >= load).all(axis=1).tolist(),
             "failure_cycle": count_values(m["failure_cycle"][members, limiting]),
             "failure_time_s": bounded_values(m["failure_time_s"][members, limiting]),
