@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -10,7 +9,7 @@ import numpy as np
 
 from ergofatigue.pipeline import capability as population
 from ergofatigue.pipeline.loading import LoadedJoint, LoadedPopulation
-from ergofatigue.results.base import bounded
+from ergofatigue.results.base import bounded, bounded_count
 from ergofatigue.results.capability import CapabilityResult
 from ergofatigue.results.evaluation import CriterionOutcome
 from ergofatigue.taskfile import Criterion, Task
@@ -124,7 +123,7 @@ def _sustainable_outcome(member: _Member, wanted: bool) -> CriterionOutcome:
     margin, first = member.margin, member.first
     k = int(np.argmin(margin))
     sustainable = bool(margin[k] >= 0)
-    fails = count_or_none(first["failure_cycle"][k])
+    fails = bounded_count(first["failure_cycle"][k])
     said = (
         f"fails in cycle {fails} ({first['failure_time_s'][k]:.1f} s), margin {margin[k]:.3g} N·m"
         if fails is not None
@@ -202,8 +201,3 @@ def population_wanted(task: Task) -> bool:
     return task.capability is not None or any(
         c.min_percent_capable is not None for c in task.criteria or ()
     )
-
-
-def count_or_none(value: float) -> int | None:
-    """A whole count, or None when unbounded (inf)."""
-    return None if math.isinf(value) else int(value)

@@ -15,8 +15,6 @@ from ergofatigue.pipeline.criteria import Policy, acceptance, criterion_outcomes
 from ergofatigue.pipeline.loading import LoadedPopulation, population_at, static_arm_torques_many
 from ergofatigue.pipeline.members import task_population
 from ergofatigue.pipeline.metrics import (
-    bounded_values,
-    count_values,
     flat,
     member_columns,
     member_joint_columns,
@@ -26,6 +24,7 @@ from ergofatigue.pipeline.metrics import (
 )
 from ergofatigue.pipeline.provenance_notes import evaluate_caveats, strength_set_notes
 from ergofatigue.pipeline.schedule import schedule_fields
+from ergofatigue.results.base import bounded_counts, bounded_values
 from ergofatigue.results.evaluation import TaskResult
 from ergofatigue.taskfile import Criterion, Task
 
@@ -189,7 +188,7 @@ def _joint_rows(task: Task, pop: LoadedPopulation, m: dict) -> list[dict]:
             "endurance_s": bounded_values(m["endurance_s"]),
             "fatigue_index": bounded_values(index),
             "recovery_s": flat(m["recovery_s"]),
-            "cycles": count_values(m["cycles"]),
+            "cycles": bounded_counts(m["cycles"]),
         }
     )
 
@@ -202,6 +201,6 @@ def _member_rows(pop: LoadedPopulation, m: dict) -> list[dict]:
         {
             **member_columns(pop, limiting),
             "endurance_s": bounded_values(m["endurance_s"][members, limiting]),
-            "cycles": count_values(m["cycles"][members, limiting]),
+            "cycles": bounded_counts(m["cycles"][members, limiting]),
         }
     )

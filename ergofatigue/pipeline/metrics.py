@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ergofatigue.model import fatigue, schedule
@@ -142,13 +140,3 @@ def rows_of(columns: dict[str, list]) -> list[dict]:
 
 def flat(values: np.ndarray) -> list:
     return np.ravel(values).tolist()
-
-
-def bounded_values(values: np.ndarray) -> list:
-    """Values, member-major, with None for unbounded (infinite) ones: JSON has no Infinity."""
-    return [None if math.isinf(v) else v for v in np.ravel(values).tolist()]
-
-
-def count_values(values: np.ndarray) -> list:
-    """Whole counts, member-major, with None for unbounded (infinite) ones."""
-    return [None if math.isinf(v) else int(v) for v in np.ravel(values).tolist()]

@@ -12,8 +12,6 @@ from ergofatigue.pipeline.compare import schedule_estimate
 from ergofatigue.pipeline.loading import LoadedPopulation, model_parameters, population_at
 from ergofatigue.pipeline.members import task_population
 from ergofatigue.pipeline.metrics import (
-    bounded_values,
-    count_values,
     flat,
     member_columns,
     member_joint_columns,
@@ -21,6 +19,7 @@ from ergofatigue.pipeline.metrics import (
     rows_of,
 )
 from ergofatigue.pipeline.provenance_notes import schedule_caveats
+from ergofatigue.results.base import bounded_counts, bounded_values
 from ergofatigue.results.schedule import DutyGrid, Recommendation, ScheduleResult
 from ergofatigue.taskfile import Task
 
@@ -60,14 +59,14 @@ def _joint_rows(pop: LoadedPopulation, m: dict, shifts: np.ndarray) -> list[dict
             "steady_start_nm": flat(m["steady_start_nm"]),
             "steady_end_nm": flat(m["steady_end_nm"]),
             "margin_nm": flat(m["steady_end_nm"] - load),
-            "failure_cycle": count_values(m["failure_cycle"]),
+            "failure_cycle": bounded_counts(m["failure_cycle"]),
             "failure_time_s": bounded_values(m["failure_time_s"]),
             "min_rest_s": bounded_values(m["min_rest_s"]),
             "max_work_s": bounded_values(m["max_work_s"]),
             "cycles_per_hour": bounded_values(m["cycles_per_hour"]),
-            "cycles_per_shift": count_values(m["cycles_per_shift"]),
-            "completed_per_shift": count_values(m["completed_per_shift"]),
-            "shifts_needed": count_values(shifts),
+            "cycles_per_shift": bounded_counts(m["cycles_per_shift"]),
+            "completed_per_shift": bounded_counts(m["completed_per_shift"]),
+            "shifts_needed": bounded_counts(shifts),
         }
     )
 
@@ -83,13 +82,13 @@ def _member_rows(pop: LoadedPopulation, m: dict, shifts: np.ndarray) -> list[dic
         {
             **member_columns(pop, limiting),
             "sustainable": (m["steady_end_nm"] >= load).all(axis=1).tolist(),
-            "failure_cycle": count_values(m["failure_cycle"][members, limiting]),
+            "failure_cycle": bounded_counts(m["failure_cycle"][members, limiting]),
             "failure_time_s": bounded_values(m["failure_time_s"][members, limiting]),
             "cycles_per_hour": bounded_values(m["cycles_per_hour"].min(axis=1)),
-            "cycles_per_shift": count_values(m["cycles_per_shift"].min(axis=1)),
-            "completed_per_shift": count_values(m["completed_per_shift"].min(axis=1)),
+            "cycles_per_shift": bounded_counts(m["cycles_per_shift"].min(axis=1)),
+            "completed_per_shift": bounded_counts(m["completed_per_shift"].min(axis=1)),
             # Shifts fall as cycles per shift rise: the member needs those of its worst joint.
-            "shifts_needed": count_values(shifts.max(axis=1)),
+            "shifts_needed": bounded_counts(shifts.max(axis=1)),
         }
     )
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 
@@ -19,6 +20,25 @@ class ResultModel(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, defer_build=True)
 
 
+# JSON has no Infinity: an unbounded (infinite) value is reported as None, here and only here.
+
+
 def bounded(value: float) -> float | None:
     """``None`` for an infinite (unbounded) value, the value otherwise."""
     return None if math.isinf(value) else value
+
+
+def bounded_count(value: float) -> int | None:
+    """A whole count, or ``None`` when unbounded (inf)."""
+    return None if math.isinf(value) else int(value)
+
+
+def bounded_values(values: np.ndarray) -> list[float | None]:
+    """:func:`bounded` of every value, flattened row-major (member-major for a population)."""
+    # One comprehension, not a call of bounded() per value: a batch makes ~10⁴ per second.
+    return [None if math.isinf(v) else v for v in np.ravel(values).tolist()]
+
+
+def bounded_counts(values: np.ndarray) -> list[int | None]:
+    """:func:`bounded_count` of every value, flattened row-major."""
+    return [None if math.isinf(v) else int(v) for v in np.ravel(values).tolist()]
