@@ -132,3 +132,13 @@ def test_cli_exits_1_on_the_whole_library():
     lines = done.stderr.decode().splitlines()
     assert lines and all(": criterion not met: " in line for line in lines)
     assert all(line.startswith(str(FAILING)) for line in lines)
+
+
+def test_the_packaged_examples_are_the_shipped_tasks():
+    """The installed package carries the paper's two tasks (the default task of `evaluate` and
+    `schedule`); tasks/ is where a reader of the repository finds them. Two copies, one text:
+    an edit to one that misses the other fails here."""
+    packaged = sorted((TASKS.parent / "ergofatigue" / "examples").glob("*.yaml"))
+    assert [p.name for p in packaged] == ["drilling-2.5kg.yaml", "drilling-3.5kg.yaml"]
+    for path in packaged:
+        assert path.read_bytes() == (TASKS / path.name).read_bytes(), path.name
