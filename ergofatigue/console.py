@@ -1,6 +1,7 @@
 """The console script's entry point: :func:`ergofatigue.cli.main`, with a Ctrl-C that arrives
-while the command line is still being imported (numpy, pydantic, the task schema: a few hundred
-milliseconds) ending as one during the run does: one line, exit code 130, no traceback.
+while the command line is still being imported (numpy, pydantic, the task schema, the module of
+the command named: a few hundred milliseconds) ending as one during the run does: one line, exit
+code 130, no traceback.
 
 Ctrl-C is held back (blocked) during the imports rather than caught: an interrupt inside a C
 extension's import can surface as some other error (numpy turns it into an ImportError).
@@ -16,6 +17,9 @@ if _HOLD:
     signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
 try:
     from ergofatigue.cli import main
+    from ergofatigue.cli.entry import app_for
+
+    app_for(sys.argv[1:])  # imports the named command's module now, Ctrl-C still held back
 except KeyboardInterrupt:
     print("ergofatigue: interrupted", file=sys.stderr)
     raise SystemExit(130) from None

@@ -135,14 +135,15 @@ def test_unknown_command_is_a_usage_error(cli):
 def test_the_command_alone_is_built_but_help_lists_every_command(cli):
     """main() builds only the invoked command's parser (start-up); help and unknown commands
     still see the whole app."""
-    from ergofatigue.cli import _app_for, app
+    from ergofatigue.cli import app
+    from ergofatigue.cli.entry import app_for
 
-    assert _app_for(["evaluate", "x.yaml"]) is not app
-    assert [c.callback.__name__ for c in _app_for(["--debug", "schema"]).registered_commands] == [
+    assert app_for(["evaluate", "x.yaml"]) is not app
+    assert [c.callback.__name__ for c in app_for(["--debug", "schema"]).registered_commands] == [
         "schema"
     ]
     for argv in ([], ["--help"], ["--help", "evaluate"], ["evaluat"]):
-        assert _app_for(argv) is app
+        assert app_for(argv) is app
     listing = cli("--help", "evaluate").stdout.decode()
     assert all(name in listing for name in ("evaluate", "schedule", "optimize", "schema"))
     misspelt = cli("evaluat", "x.yaml")
@@ -167,6 +168,7 @@ def test_the_console_script_lets_click_read_sys_argv(monkeypatch):
     """As the console script (argv None), main() gives click args=None, so that click expands
     globs, ~ and %VAR% on Windows, where the shell does not; given argv, it passes it on."""
     from ergofatigue import cli
+    from ergofatigue.cli import entry
 
     seen = []
 
@@ -174,7 +176,7 @@ def test_the_console_script_lets_click_read_sys_argv(monkeypatch):
         seen.append(args)
         return 0
 
-    monkeypatch.setattr(cli, "_app_for", lambda argv: fake_app)
+    monkeypatch.setattr(entry, "app_for", lambda argv: fake_app)
     monkeypatch.setattr(sys, "argv", ["ergofatigue", "validate", "tasks\\*.yaml"])
     assert cli.main() == 0 and cli.main(["schema"]) == 0
     assert seen == [None, ["schema"]]
@@ -212,9 +214,12 @@ def test_the_command_line_bounds_are_the_schemas():
 
 def test_the_cli_uses_only_public_typer_api():
     """No private typer/click modules, no rebuilding of a Typer from its private command list."""
-    source = (ROOT / "ergofatigue" / "cli.py").read_text()
-    for private in ("typer._", "import click", "from click", "registered_commands"):
-        assert private not in source, private
+    modules = sorted((ROOT / "ergofatigue" / "cli").glob("*.py"))
+    assert len(modules) > 5, modules
+    for module in modules:
+        source = module.read_text()
+        for private in ("typer._", "import click", "from click", "registered_commands"):
+            assert private not in source, (module.name, private)
 
 
 @pytest.mark.parametrize("command", [["schedule", "--work"], ["compare", "--loads"]])

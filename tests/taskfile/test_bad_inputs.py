@@ -21,6 +21,7 @@ import pytest
 import yaml
 
 from ergofatigue import cli
+from ergofatigue.cli import schedule as schedule_command
 from ergofatigue.errors import TaskFileError
 from ergofatigue.pipeline import batch
 from ergofatigue.pipeline import evaluate as evaluation
@@ -312,7 +313,7 @@ def test_an_internal_error_is_one_line_and_exit_code_3(capsys, monkeypatch):
 
 
 def test_an_internal_error_in_schedule_is_exit_code_3(capsys, monkeypatch):
-    monkeypatch.setattr(cli, "schedule_task", _boom)  # the CLI's own reference to it
+    monkeypatch.setattr(schedule_command, "schedule_task", _boom)  # the CLI's own reference
     assert cli.main(["schedule"]) == 3
     assert capsys.readouterr().err.startswith("ergofatigue: internal error: RuntimeError: boom")
 

@@ -1,0 +1,64 @@
+"""``compare``: the endurance and schedule verdicts of every model side by side."""
+
+from __future__ import annotations
+
+from ergofatigue.body.joints import JOINTS
+from ergofatigue.cli.options import (
+    FormatOption,
+    JointOption,
+    LoadsOption,
+    OutputOption,
+    ReferenceModelOption,
+    RestOption,
+    TaskOption,
+    WorkOption,
+)
+from ergofatigue.cli.output import check_outputs, emit, output_format
+from ergofatigue.cli.values import check_seconds, parse_relative_loads, task_or_built_in
+from ergofatigue.errors import ErgofatigueError
+from ergofatigue.model.endurance import MODEL_NAMES
+from ergofatigue.pipeline import compare as comparison
+from ergofatigue.render import comparison as comparison_tables
+from ergofatigue.taskfile import load_task
+
+
+def compare(
+    task_path: TaskOption = None,
+    loads: LoadsOption = None,
+    joint: JointOption = "shoulder_flexion",
+    work: WorkOption = None,
+    rest: RestOption = None,
+    model: ReferenceModelOption = None,
+    fmt: FormatOption = None,
+    output: OutputOption = None,
+) -> None:
+    """Endurance and schedule verdicts of every model side by side, with their spread.
+
+    Example: ergofatigue compare --loads 0.1:0.9:0.1 --work 30 --rest 30
+    """
+    fmt = output_format(fmt, output)
+    check_outputs([task_path] if task_path else [], output=output)
+    if model is not None and model not in MODEL_NAMES:
+        raise ErgofatigueError(f"--model: {model!r} is not one of {', '.join(MODEL_NAMES)}")
+    if task_path is not None and loads is not None:
+        raise ErgofatigueError("--task and --loads: give one or the other")
+    check_seconds(work, "--work", "work_s")
+    check_seconds(rest, "--rest", "rest_s")
+    if loads is not None:
+        if joint not in JOINTS:
+            raise ErgofatigueError(f"--joint: {joint!r} is not one of {', '.join(JOINTS)}")
+        result = comparison.compare_loads(
+            parse_relative_loads(loads), joint, work_s=work, rest_s=rest, reference=model or "ma"
+        )
+    else:
+        path, label = task_or_built_in(task_path)
+        result = comparison.compare_task(
+            load_task(path), label, work_s=work, rest_s=rest, reference=model
+        )
+    emit(
+        fmt,
+        result,
+        lambda: comparison_tables.comparison_sections(result),
+        lambda: comparison_tables.comparison_csv_rows(result),
+        output,
+    )

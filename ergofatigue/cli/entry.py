@@ -1,0 +1,164 @@
+"""The Typer app and :func:`main`: the callback (``--version``, ``--debug``), the commands by
+name, and the mapping of every failure to an exit code and one-line messages."""
+
+from __future__ import annotations
+
+import functools
+import importlib
+import os
+import sys
+from collections.abc import Callable, Iterable
+from typing import Annotated
+
+import typer
+
+from ergofatigue import __version__
+from ergofatigue.cli.output import (
+    EXIT_INPUT,
+    EXIT_INTERNAL,
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    ReaderLeft,
+    print_problems,
+)
+from ergofatigue.errors import ErgofatigueError, TaskFileError
+from ergofatigue.iotools.atomic import Terminated, signals_end_the_run
+
+_APP_HELP = "Muscle fatigue and work–rest scheduling with the model of Ma et al."
+
+#: The commands in the order help lists them: name -> (module of ergofatigue.cli, function).
+#: A run imports only the module of the command it names: the other commands' pipelines and
+#: tables are a tenth of `evaluate`'s start-up beyond its dependencies (docs/performance.md).
+COMMANDS: dict[str, tuple[str, str]] = {
+    "evaluate": ("evaluate", "evaluate"),
+    "schedule": ("schedule", "schedule"),
+    "models": ("reference", "models_command"),
+    "strength-sets": ("reference", "strength_sets_command"),
+    "compare": ("compare", "compare"),
+    "optimize": ("optimize", "optimize"),
+    "capability": ("capability", "capability"),
+    "validate": ("evaluate", "validate"),
+    "schema": ("reference", "schema"),
+}
+
+_STATE = {"debug": False}
+
+
+def _version(value: bool) -> None:
+    if value:
+        print(f"ergofatigue {__version__}")
+        raise typer.Exit()
+
+
+def _main(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_version, is_eager=True, help="Print the version and exit."
+        ),
+    ] = False,
+    debug: Annotated[
+        bool, typer.Option("--debug", help="Show tracebacks of internal errors.")
+    ] = False,
+) -> None:
+    _STATE["debug"] = debug
+
+
+def command(name: str) -> Callable[..., None]:
+    """The function of the command ``name``, its module imported."""
+    module, function = COMMANDS[name]
+    found: Callable[..., None] = getattr(
+        importlib.import_module(f"ergofatigue.cli.{module}"), function
+    )
+    return found
+
+
+def _app_of(names: Iterable[str]) -> typer.Typer:
+    """A Typer app of the commands ``names`` (public typer API only)."""
+    built = typer.Typer(
+        add_completion=False,
+        no_args_is_help=True,
+        pretty_exceptions_enable=False,
+        rich_markup_mode=None,
+        help=_APP_HELP,
+    )
+    built.callback()(_main)
+    for name in names:
+        built.command(name)(command(name))
+    return built
+
+
+@functools.cache
+def whole_app() -> typer.Typer:
+    """Every command: what ``--help`` lists (and documentation tools read)."""
+    return _app_of(COMMANDS)
+
+
+@functools.cache
+def _command_app(name: str) -> typer.Typer:
+    return _app_of([name])
+
+
+def app_for(argv: list[str]) -> typer.Typer:
+    """:func:`whole_app`, or when ``argv`` names a command, an app of that command alone.
+
+    Typer builds the parser of every registered command on each run (~10 ms for all of them,
+    measured on `validate`), and each command's module imports its own pipeline: the one asked
+    for is enough. Anything else (``--help``, no command, a misspelt one) gets the whole app
+    and its messages.
+    """
+    index = next((i for i, a in enumerate(argv) if not a.startswith("-")), None)
+    if index is None or "--help" in argv[:index] or argv[index] not in COMMANDS:
+        return whole_app()
+    return _command_app(argv[index])
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console-script entry point: maps every failure to an exit code and one-line messages."""
+    given = sys.argv[1:] if argv is None else list(argv)
+    with signals_end_the_run():
+        return _run(argv, given)
+
+
+def _run(argv: list[str] | None, given: list[str]) -> int:
+    try:
+        if not given:  # no command: the help, as a usage error
+            whole_app()(args=["--help"], standalone_mode=False, prog_name="ergofatigue")
+            return EXIT_INPUT
+        # args=None when run as the console script: click then expands globs, ~ and %VAR% in
+        # the arguments on Windows, where the shell does not.
+        code = int(app_for(given)(args=argv, standalone_mode=False, prog_name="ergofatigue") or 0)
+        if code == EXIT_INTERRUPTED:  # typer turns Ctrl-C into this code, quietly
+            print("ergofatigue: interrupted", file=sys.stderr)
+        return code
+    except typer.Exit as exit_:
+        return EXIT_INPUT if not given else exit_.exit_code
+    except typer.TyperException as error:  # a usage error of the parser (typer's click)
+        message = " ".join(error.format_message().split())
+        print(f"ergofatigue: error: {message}", file=sys.stderr)
+        return EXIT_INPUT
+    except TaskFileError as error:
+        print_problems(error.problems)
+        return EXIT_INPUT
+    except ErgofatigueError as error:
+        print(f"ergofatigue: error: {error}", file=sys.stderr)
+        return EXIT_INPUT
+    except (typer.Abort, KeyboardInterrupt):
+        print("ergofatigue: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Terminated as ended:  # SIGTERM, SIGHUP, SIGQUIT: temporary files already removed
+        print(f"ergofatigue: interrupted by {ended.name}", file=sys.stderr)
+        return ended.exit_code
+    except (BrokenPipeError, ReaderLeft):
+        # `ergofatigue ... | head`: the reader left; end quietly (and silence the final flush).
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
+    except Exception as error:
+        if _STATE["debug"]:
+            raise
+        print(
+            f"ergofatigue: internal error: {type(error).__name__}: {error} — please report "
+            "this at the project's issue tracker (run with --debug for a traceback)",
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL

@@ -1,0 +1,194 @@
+"""``evaluate`` and ``validate``: task files, and folders of them, checked against their
+criteria or only read."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+
+import typer
+
+from ergofatigue import __version__
+from ergofatigue.cli.options import (
+    FormatOption,
+    JobsOption,
+    JunitOption,
+    OutputOption,
+    PlotDataOption,
+    PlotOption,
+    TaskFilesArgument,
+    TraceOption,
+)
+from ergofatigue.cli.output import (
+    EXIT_CRITERIA,
+    EXIT_INPUT,
+    EXIT_OK,
+    Format,
+    ReaderLeft,
+    check_outputs,
+    check_plot,
+    emit,
+    output_format,
+    print_problems,
+    write_plot,
+)
+from ergofatigue.errors import ErgofatigueError, Problem
+from ergofatigue.iotools.atomic import open_atomic, write_atomic
+from ergofatigue.pipeline import batch, figures
+from ergofatigue.pipeline.recording import write_trace
+from ergofatigue.render import evaluation as evaluation_tables
+from ergofatigue.render import plots
+from ergofatigue.render.junit import junit_xml
+from ergofatigue.render.progress import ProgressBar
+from ergofatigue.results.report import write_report_json
+
+
+def evaluate(
+    paths: TaskFilesArgument,
+    fmt: FormatOption = None,
+    output: OutputOption = None,
+    junit: JunitOption = None,
+    jobs: JobsOption = None,
+    plot: PlotOption = None,
+    plot_data: PlotDataOption = None,
+    trace: TraceOption = None,
+) -> None:
+    """Evaluate task files: endurance, fatigue index, recovery, cycles; check their criteria.
+
+    PATH: task files, or folders (every *.yaml and *.yml file below them).
+
+    Exit code 0 when every criterion is met, 1 when one is not, 2 when a file is invalid.
+
+    Example: ergofatigue evaluate tasks/ --junit report.xml --output report.md
+    """
+    fmt = output_format(fmt, output)
+    check_outputs(paths, output=output, junit=junit, plot=plot, plot_data=plot_data, trace=trace)
+    if jobs is not None and jobs < 1:
+        raise ErgofatigueError(f"--jobs: {jobs} must be at least 1")
+    if trace is not None and (len(paths) != 1 or paths[0].is_dir()):
+        raise ErgofatigueError("--trace: give exactly one task file (a task with a motion section)")
+    plotting = check_plot(plot, plot_data)
+    checked: list[batch.Checked] = []  # what is kept of each file once its result is written
+    streaming = fmt is Format.json and not plotting
+    # A bar on the terminal that also shows the JSON being written would garble it.
+    bar = ProgressBar(enabled=not (streaming and output is None and sys.stdout.isatty()))
+    with bar:
+        outcomes = _keeping_checked(
+            batch.iter_outcomes(paths, jobs=jobs or batch.default_jobs(), progress=bar), checked
+        )
+        if streaming:
+            # Written task by task: a large library's report is never held in memory whole.
+            _stream_json(outcomes, checked, output)
+        else:
+            outcomes = list(outcomes)
+    # The problems after the files are read (and a streamed report is whole): stdout and
+    # stderr logged together still hold the report in one piece.
+    print_problems(p for c in checked for p in c.problems)
+    for c in checked:  # a failing run always says why, even when the report goes to a file
+        for message in c.unmet:
+            print(f"{c.path}: criterion not met: {message}", file=sys.stderr)
+    if not streaming:
+        _emit_evaluation(fmt, list(outcomes), output, plotting, plot, plot_data)
+    if junit is not None:
+        write_atomic(junit, junit_xml(checked))
+    if any(c.problems for c in checked):
+        raise typer.Exit(EXIT_INPUT)
+    if trace is not None:
+        write_trace(paths[0], trace)
+    raise typer.Exit(EXIT_CRITERIA if any(c.unmet for c in checked) else EXIT_OK)
+
+
+def validate(paths: TaskFilesArgument) -> None:
+    """Check task files without evaluating them.
+
+    PATH: task files, or folders (every *.yaml and *.yml file below them).
+
+    Example: ergofatigue validate tasks/
+    """
+    unreadable: list[Problem] = []  # folders that cannot be listed count as bad entries
+    problems, count = [], 0
+    for path in batch.task_files(paths, unreadable):
+        count += 1
+        problems.extend(batch.task_problems(path))  # what evaluate checks, so validate agrees
+    problems, count = unreadable + problems, count + len(unreadable)
+    print_problems(problems)
+    bad = len({p.path for p in problems})
+    print(f"{count - bad} of {count} task files valid", file=sys.stderr)
+    raise typer.Exit(EXIT_INPUT if problems else EXIT_OK)
+
+
+def _keeping_checked(
+    outcomes: Iterable[batch.Outcome], checked: list[batch.Checked]
+) -> Iterable[batch.Outcome]:
+    """The outcomes, each one's :class:`~ergofatigue.pipeline.batch.Checked` appended to
+    ``checked``."""
+    for outcome in outcomes:
+        checked.append(outcome.checked)
+        yield outcome
+
+
+class _TextSink:
+    """A binary stream's ``write``/``flush`` over a text stream (UTF-8)."""
+
+    def __init__(self, text_stream):
+        self._text = text_stream
+
+    def write(self, data: bytes) -> None:
+        self._text.write(data.decode("utf-8"))
+
+    def flush(self) -> None:
+        self._text.flush()
+
+
+def _stream_json(
+    outcomes: Iterable[batch.Outcome], checked: list[batch.Checked], output: Path | None
+) -> None:
+    def write(stream) -> None:
+        jsons = (o.report_json for o in outcomes if o.report_json is not None)
+        write_report_json(
+            stream,
+            __version__,
+            jsons,
+            lambda: batch.problem_records(p for c in checked for p in c.problems),
+        )
+        stream.write(b"\n")
+
+    if output is None:
+        try:
+            sys.stdout.flush()
+            # Bytes as they are; a text-only stdout (an embedding program's) gets them decoded.
+            binary = getattr(sys.stdout, "buffer", None) or _TextSink(sys.stdout)
+            write(binary)
+            binary.flush()
+        except BrokenPipeError:
+            # Not an OSError from here on: click would turn it into exit code 1.
+            raise ReaderLeft from None
+    else:
+        with open_atomic(output, binary=True) as stream:
+            write(stream)
+
+
+def _emit_evaluation(
+    fmt: Format,
+    outcomes: list[batch.Outcome],
+    output: Path | None,
+    plotting: bool,
+    plot: Path | None,
+    plot_data: Path | None,
+) -> None:
+    document = batch.collected_report(outcomes)
+    # The figure is built before any output is written: a failed plot leaves no report.
+    figure = (
+        plots.evaluation_figure(document.tasks, figures.evaluation_surfaces(document.tasks))
+        if plotting and document.tasks
+        else None
+    )
+    emit(
+        fmt,
+        document,
+        lambda: evaluation_tables.report_sections(document),
+        lambda: evaluation_tables.evaluation_csv_rows(document),
+        output,
+    )
+    write_plot(figure, plot, plot_data)

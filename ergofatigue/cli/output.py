@@ -1,0 +1,127 @@
+"""What a command gives back: the output format, the checks of output files made before any
+work, the report written to stdout or a file, problems on stderr, and the exit codes."""
+
+from __future__ import annotations
+
+import enum
+import os
+import sys
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel
+
+from ergofatigue.errors import ErgofatigueError, Problem
+from ergofatigue.iotools.atomic import check_target, write_atomic
+from ergofatigue.pipeline.batch import TASK_SUFFIXES
+from ergofatigue.render import plots, tables, terminal
+
+EXIT_OK, EXIT_CRITERIA, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+#: Ctrl-C, as shells report it (128 + SIGINT).
+EXIT_INTERRUPTED = 130
+
+
+class Format(str, enum.Enum):
+    table = "table"
+    json = "json"
+    csv = "csv"
+    markdown = "markdown"
+
+
+_SUFFIX_FORMATS = {
+    ".json": Format.json,
+    ".csv": Format.csv,
+    ".md": Format.markdown,
+    ".markdown": Format.markdown,
+}
+
+
+class ReaderLeft(Exception):
+    """stdout's reader left mid-report (``ergofatigue ... | head``): end quietly, code 0."""
+
+
+def output_format(fmt: Format | None, output: Path | None) -> Format:
+    """``--format``, or without it the format that ``--output``'s suffix names (``.json``,
+    ``.csv``, ``.md``), else a table. A format that contradicts the suffix is refused."""
+    suffix = "" if output is None else output.suffix
+    named = _SUFFIX_FORMATS.get(suffix.lower())
+    if fmt is None:
+        return named or Format.table
+    if named is not None and fmt is not named:
+        raise ErgofatigueError(
+            f"--output {output}: a {suffix} file holds --format {named.value}, "
+            f"not {fmt.value} (leave --format out to take it from the suffix)"
+        )
+    return fmt
+
+
+def check_outputs(inputs: Iterable[Path], **targets: Path | None) -> None:
+    """Refuse, before any work, output files that cannot take the report
+    (:func:`~ergofatigue.iotools.atomic.check_target`), that are one of the run's inputs
+    (a task file given, or one a given folder holds) or that are another output."""
+    given = {option: path for option, path in targets.items() if path is not None}
+    seen: dict[str, str] = {}
+    folders: list[str] = []
+    files: list[str] = []
+    for path in inputs:
+        (folders if path.is_dir() else files).append(os.path.realpath(path))
+    for option, path in given.items():
+        flag = "--" + option.replace("_", "-")
+        check_target(path)
+        real = os.path.realpath(path)
+        if real in seen:
+            raise ErgofatigueError(f"{flag} {path}: the same file as {seen[real]}")
+        seen[real] = f"{flag} {path}"
+        inside = any(real.startswith(folder.rstrip(os.sep) + os.sep) for folder in folders)
+        if real in files or (inside and Path(real).suffix in TASK_SUFFIXES):
+            raise ErgofatigueError(
+                f"{flag} {path}: is one of the task files read; the report would replace it"
+            )
+
+
+def check_plot(plot: Path | None, plot_data: Path | None) -> bool:
+    """Refuse a bad --plot suffix or a missing matplotlib before any work; whether to plot."""
+    if plot is None and plot_data is None:
+        return False
+    return plots.check_request(plot, plot_data)
+
+
+def write_plot(figure, plot: Path | None, plot_data: Path | None) -> None:
+    if figure is not None:
+        plots.write_outputs(figure, plot, plot_data)
+
+
+def print_problems(problems: Iterable[Problem]) -> None:
+    for problem in problems:
+        print(problem, file=sys.stderr)
+
+
+def emit(
+    fmt: Format,
+    document: BaseModel,
+    sections: Callable[[], list[tables.Section]],
+    csv_rows: Callable[[], list[dict[str, Any]]],
+    output: Path | None,
+) -> None:
+    """Render in the requested format to stdout or to ``output``.
+
+    ``sections`` and ``csv_rows`` are callables, so only the requested format is built.
+    """
+    if fmt is Format.json:
+        text = document.model_dump_json(indent=2) + "\n"
+    elif fmt is Format.markdown:
+        text = tables.sections_markdown(sections())
+    elif fmt is Format.csv:
+        text = tables.rows_csv(csv_rows())
+    elif output is not None:
+        text = terminal.sections_text(sections())
+    else:
+        # A closed pipe raises BrokenPipeError, handled in main(): `... | head` ends with 0.
+        terminal.print_to_stdout(sections())
+        return
+    if output is None:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    elif text:  # nothing to report (every file failed): no empty file, the old one stays
+        write_atomic(output, text)

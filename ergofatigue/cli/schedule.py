@@ -1,0 +1,147 @@
+"""``schedule``: one work–rest cycle judged for every member, or a grid of them with the duty
+cycles it recommends."""
+
+from __future__ import annotations
+
+from ergofatigue.cli.options import (
+    CyclesOption,
+    FormatOption,
+    GridPercentileOption,
+    JudgesOption,
+    MinMarginOption,
+    OutputOption,
+    PlotDataOption,
+    PlotOption,
+    RecoveryModeOption,
+    RestTimesOption,
+    ShiftOption,
+    TaskOption,
+    WorkTimesOption,
+)
+from ergofatigue.cli.output import (
+    check_outputs,
+    check_plot,
+    emit,
+    output_format,
+    write_plot,
+)
+from ergofatigue.cli.values import (
+    check_cycles,
+    check_percentile,
+    parse_duration_s,
+    parse_margin,
+    parse_seconds_range,
+    task_or_built_in,
+)
+from ergofatigue.errors import ErgofatigueError
+from ergofatigue.pipeline import figures
+from ergofatigue.pipeline.schedule import duty_cycle_grid, schedule_task
+from ergofatigue.render import plots
+from ergofatigue.render import schedule as schedule_tables
+from ergofatigue.taskfile import Task, load_task
+
+#: Most schedules in one grid: every cell is computed for every joint (memory).
+_MAX_GRID = 250_000
+
+
+def schedule(
+    task_path: TaskOption = None,
+    work: WorkTimesOption = None,
+    rest: RestTimesOption = None,
+    shift: ShiftOption = None,
+    min_margin: MinMarginOption = "5%",
+    models: JudgesOption = "ma",
+    cycles: CyclesOption = None,
+    percentile: GridPercentileOption = None,
+    recovery_mode: RecoveryModeOption = None,
+    fmt: FormatOption = None,
+    output: OutputOption = None,
+    plot: PlotOption = None,
+    plot_data: PlotDataOption = None,
+) -> None:
+    """Work–rest cycles: sustainable or not, when it fails, minimum rest, safe duty cycles.
+
+    Example: ergofatigue schedule --task t.yaml --work 10:60:10 --rest 0:60:15
+    """
+    fmt = output_format(fmt, output)
+    check_outputs([task_path] if task_path else [], output=output, plot=plot, plot_data=plot_data)
+    plotting = check_plot(plot, plot_data)
+    check_percentile(percentile, "--percentile")
+    if recovery_mode not in (None, "switch", "combined"):
+        raise ErgofatigueError(f"--recovery-mode: {recovery_mode!r} is not switch or combined")
+    path, label = task_or_built_in(task_path)
+    task = _with_recovery_mode(load_task(path), recovery_mode)
+    works, rests, shift_s = _cycle_times(task, work, rest, shift)
+    margin_fraction, margin_nm = parse_margin(min_margin)
+    if models not in ("ma", "all"):
+        raise ErgofatigueError(f"--models: {models!r} is not ma or all")
+    check_cycles(cycles, "--cycles")
+    if len(works) * len(rests) > _MAX_GRID:
+        raise ErgofatigueError(
+            f"--work × --rest: {len(works)} × {len(rests)} schedules, at most "
+            f"{_MAX_GRID} in one grid"
+        )
+    if len(works) == 1 and len(rests) == 1:
+        if percentile is not None:
+            raise ErgofatigueError(
+                "--percentile: draws a duty-cycle grid for one member; give --work or --rest as "
+                "a list or range (a single schedule is judged for every member)"
+            )
+        result = schedule_task(
+            task, label, work_s=works[0], rest_s=rests[0], shift_s=shift_s, required_cycles=cycles
+        )
+        figure = plots.schedule_figure(result) if plotting else None
+        emit(
+            fmt,
+            result,
+            lambda: schedule_tables.schedule_sections(result),
+            lambda: [r.model_dump() for r in result.rows],
+            output,
+        )
+    else:
+        grid = duty_cycle_grid(
+            task,
+            works,
+            rests,
+            percentile=percentile,
+            path=label,
+            required_cycles=cycles,
+            shift_s=shift_s,
+            min_margin_fraction=margin_fraction,
+            min_margin_nm=margin_nm,
+            models="all" if models == "all" else "ma",
+        )
+        figure = plots.duty_grid_figure(grid, figures.duty_member(task, grid)) if plotting else None
+        emit(
+            fmt,
+            grid,
+            lambda: schedule_tables.grid_sections(grid),
+            lambda: schedule_tables.grid_csv_rows(grid),
+            output,
+        )
+    write_plot(figure, plot, plot_data)
+
+
+def _with_recovery_mode(task: Task, recovery_mode: str | None) -> Task:
+    """The task, its model's recovery mode replaced by ``--recovery-mode`` when given."""
+    if recovery_mode is None:
+        return task
+    return task.model_copy(
+        update={"model": task.model.model_copy(update={"recovery_mode": recovery_mode})}
+    )
+
+
+def _cycle_times(
+    task: Task, work: str | None, rest: str | None, shift: str | None
+) -> tuple[list[float], list[float], float]:
+    """The work and rest times [s] of ``--work`` and ``--rest`` (else the task's) and the shift
+    length [s] of ``--shift`` (else the task's), which must hold one work–rest cycle."""
+    works = parse_seconds_range(work, "--work", "work_s") if work else [task.cycle.work_s]
+    rests = parse_seconds_range(rest, "--rest", "rest_s") if rest else [task.cycle.rest_s]
+    shift_s = task.cycle.shift_s if shift is None else parse_duration_s(shift, "--shift")
+    if shift is not None and shift_s < min(works) + min(rests):
+        raise ErgofatigueError(
+            f"--shift: {shift_s:g} s is shorter than one work–rest cycle "
+            f"({min(works) + min(rests):g} s)"
+        )
+    return works, rests, shift_s
