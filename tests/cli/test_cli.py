@@ -226,3 +226,14 @@ def test_the_cli_uses_only_public_typer_api():
 def test_a_range_of_a_tiny_step_is_a_usage_error_not_an_internal_one(command):
     _, stderr, code = run_main([*command, "1e-320:1:1e-320"])
     assert code == 2 and "has more than 10000 values" in stderr.decode()
+
+
+def test_the_console_script_collects_garbage_again_after_its_imports():
+    """ergofatigue.console turns the cyclic collector off for its imports only (start-up): the
+    run itself (a batch of thousands of tasks) has it back, with the imports' objects frozen."""
+    script = (
+        "import gc, sys; sys.argv = ['ergofatigue', 'evaluate', 'x.yaml']; "
+        "import ergofatigue.console; print(gc.isenabled(), gc.get_freeze_count() > 1000)"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, check=True)
+    assert done.stdout.split() == [b"True", b"True"]
