@@ -3,6 +3,10 @@
 Runs both commands interleaved, N times each, and prints the medians and their ratio
 (target: evaluate ≤ 1.5 × floor). Usage: python bench/bench_startup.py [N]
 
+``python bench/bench_startup.py --instructions`` counts instead the instructions each runs once
+under valgrind (about a minute): the same to ±1 % from run to run however busy the machine is,
+where the timed ratio moves by ±0.1 on a shared one; the figure to compare two versions by.
+
 Both run with bytecode caching on, as an installed package runs (pip writes the .pyc files of
 every dependency): with ``PYTHONDONTWRITEBYTECODE`` set, only ergofatigue's own modules would
 be compiled from source on every run, and the comparison would be unfair. The first (warm-up)
@@ -12,6 +16,7 @@ run writes the caches.
 from __future__ import annotations
 
 import os
+import re
 import resource
 import shutil
 import statistics
@@ -55,6 +60,31 @@ def wall_s(command: list[str]) -> tuple[float, float]:
     return wall, cpu
 
 
+def instructions(command: list[str]) -> int:
+    """Instructions one run executes (valgrind's callgrind; its profile is thrown away)."""
+    done = subprocess.run(
+        ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", *command],
+        check=False,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        env=ENV,
+        text=True,
+    )
+    found = re.search(r"Collected : (\d+)", done.stderr)
+    if done.returncode not in (0, 1) or found is None:
+        raise SystemExit(f"{command} under valgrind: exit code {done.returncode}")
+    return int(found.group(1))
+
+
+def main_instructions() -> None:
+    wall_s(FLOOR), wall_s(EVALUATE)  # write the bytecode caches
+    f, e = instructions(FLOOR), instructions(EVALUATE)
+    print(
+        f"instructions  import floor {f / 1e6:7.1f} M, evaluate (table) {e / 1e6:7.1f} M: ", end=""
+    )
+    print(f"ratio {e / f:.3f} (target ≤ 1.5)")
+
+
 def main(runs: int = 15) -> None:
     wall_s(FLOOR), wall_s(EVALUATE)  # warm the file cache and write the bytecode caches
     floor, evaluate = [], []
@@ -72,4 +102,7 @@ def main(runs: int = 15) -> None:
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 15)
+    if sys.argv[1:] == ["--instructions"]:
+        main_instructions()
+    else:
+        main(int(sys.argv[1]) if len(sys.argv) > 1 else 15)
