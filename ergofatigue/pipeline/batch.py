@@ -48,7 +48,7 @@ def _task_file_names(
     # send to and from every worker.
     problems = [] if unreadable is None else unreadable
     for path in map(Path, paths):
-        if path.is_dir():
+        if is_folder(path):
             root = str(path)
             # "." lists as "a.yaml", not "./a.yaml", as pathlib names them.
             found = _yaml_files_below(root, "" if root == "." else root + os.sep, problems)
@@ -81,11 +81,36 @@ def _yaml_files_below(folder: str, prefix: str, unreadable: list[Problem]) -> li
     found = []
     for entry in listed:
         name = prefix + entry.name
-        if entry.is_dir(follow_symlinks=False):
+        if _entry_is_folder(entry):
             found += _yaml_files_below(entry.path, name + os.sep, unreadable)
-        elif _suffix(entry.name) in TASK_SUFFIXES and entry.is_file():
+        elif _suffix(entry.name) in TASK_SUFFIXES and _entry_may_be_file(entry):
             found.append(name)
     return found
+
+
+def is_folder(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is a folder to expand; a path whose status cannot be read (a name over
+    the file system's 255-byte limit, a symlink loop) is not: reading it as a task file then
+    reports why, as a problem of that file."""
+    # os.path.isdir, not Path.is_dir: that raises for a name over the limit.
+    return os.path.isdir(path)
+
+
+def _entry_is_folder(entry: os.DirEntry[str]) -> bool:
+    try:
+        return entry.is_dir(follow_symlinks=False)
+    except OSError:  # a path longer than the system's limit: reported when read as a file
+        return False
+
+
+def _entry_may_be_file(entry: os.DirEntry[str]) -> bool:
+    """A regular file, a link to one, or a name whose status cannot be read (a symlink loop,
+    a path over the length limit): reading it then reports why, in the file's place, and the
+    rest of the batch goes on. Links to nothing are no task file."""
+    try:
+        return entry.is_file()
+    except OSError:
+        return True
 
 
 def _suffix(name: str) -> str:

@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -76,13 +77,15 @@ def load_task(path: str | Path) -> Task:
     """Read, parse and validate one task file; the fields it leaves out may come from its
     project's config (:mod:`ergofatigue.taskfile.config`)."""
     path = Path(path)
-    found = project_config(path.resolve().parent)
-    task, strength_from_project = _load_task_file(path, found)
+    # Read first: a file that cannot be read (a symlink loop, a name over the length limit)
+    # is reported as such, not by the folder lookup below.
+    text = read_text(path)
+    found = project_config(Path(os.path.realpath(path)).parent)
+    task, strength_from_project = _load_task_file(path, text, found)
     return with_project_defaults(task, found, strength_from_project)
 
 
-def _load_task_file(path: Path, found) -> tuple[Task, bool]:
-    text = read_text(path)
+def _load_task_file(path: Path, text: str, found) -> tuple[Task, bool]:
     # Most files are valid: their lines are found only when there is a problem to point at.
     data, key_lines = parse_yaml(text, str(path), with_lines=False)
     data, defaulted = with_strength_set(data, found)

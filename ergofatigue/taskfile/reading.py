@@ -6,6 +6,7 @@ where there is one) and the reason.
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 from typing import Any
@@ -39,6 +40,8 @@ def line_number(text: str, position: int) -> int:
 def read_text(path: Path) -> str:
     """The file's text, refusing oversized, unreadable, special and non-UTF-8 files."""
     name = str(path)
+    if not name.isascii():
+        _check_utf8_name(name)
     try:
         raw = read_regular_file(path, MAX_FILE_BYTES)
     except OSError as error:
@@ -60,6 +63,18 @@ def read_text(path: Path) -> str:
         line = len(_LINE_BREAK_BYTES.findall(raw, 0, error.start)) + 1
         raise TaskFileError.single(
             name, "", f"the file is not valid UTF-8 text (byte 0x{raw[error.start]:02x})", line
+        ) from None
+
+
+def _check_utf8_name(name: str) -> None:
+    """Refuse a path that is not valid UTF-8: Python holds its bytes as lone surrogates, which
+    no UTF-8 report (JSON, JUnit, a terminal) can carry, so its result could not be written."""
+    try:
+        name.encode("utf-8")
+    except UnicodeEncodeError as error:
+        byte = os.fsencode(name[error.start : error.end])[0]
+        raise TaskFileError.single(
+            name, "", f"the file's path is not valid UTF-8 (byte 0x{byte:02x}); rename it"
         ) from None
 
 

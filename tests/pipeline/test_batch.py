@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 
@@ -318,3 +320,62 @@ def test_the_current_folder_names_files_as_pathlib_does(cli, tmp_path):
     assert [str(p) for p in task_files([tmp_path])] == [
         str(tmp_path / name) for name in ("..yaml", "a.yaml", "sub/b.yml")
     ]
+
+
+def _report_and_problems(out) -> tuple[list[str], list[dict]]:
+    doc = json.loads(out.stdout)  # whole: no file may cut the report short
+    return [t["path"] for t in doc["tasks"]], doc["errors"]
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_a_symlink_loop_in_a_folder_is_that_files_problem(cli, tmp_path, jobs):
+    """The loop is reported in its place (exit 2); the batch goes on, and with --output the
+    message names the loop, not the report."""
+    folder = _folder(tmp_path / "tasks", **{"a.yaml": PASSING, "z.yaml": FAILING})
+    (folder / "loop1.yaml").symlink_to("loop2.yaml")
+    (folder / "loop2.yaml").symlink_to("loop1.yaml")
+    report = tmp_path / "report.json"
+    out = cli("evaluate", folder, "--format", "json", "--jobs", jobs, "--output", report)
+    assert out.returncode == 2, out.stderr
+    doc = json.loads(report.read_text())
+    assert [Path(t["path"]).name for t in doc["tasks"]] == ["a.yaml", "z.yaml"]
+    assert [(Path(e["path"]).name, e["reason"]) for e in doc["errors"]] == [
+        (name, "cannot read the file: Too many levels of symbolic links")
+        for name in ("loop1.yaml", "loop2.yaml")
+    ]
+    problems = [line for line in out.stderr.decode().splitlines() if "criterion" not in line]
+    assert len(problems) == 2 and all("loop" in line for line in problems)
+    assert "report.json" not in out.stderr.decode() and "internal error" not in problems[0]
+
+
+def test_a_path_over_the_name_length_limit_is_that_files_problem(cli, tmp_path):
+    long_name = tmp_path / ("a" * 300 + ".yaml")  # file systems take 255 bytes a component
+    good = _folder(tmp_path, **{"good.yaml": PASSING}) / "good.yaml"
+    out = cli("validate", long_name, good)
+    assert out.returncode == 2
+    (line,) = out.stderr.decode().splitlines()[:-1]
+    assert line == f"{long_name}: cannot read the file: File name too long"
+    from ergofatigue.pipeline.batch import iter_outcomes
+
+    long_folder = tmp_path / ("b" * 300) / "c.yaml"  # a folder's name over the limit
+    outcomes = list(iter_outcomes([long_name, good, long_folder]))
+    assert [bool(o.checked.problems) for o in outcomes] == [True, False, True]
+    assert outcomes[0].checked.problems[0].reason == "cannot read the file: File name too long"
+
+
+def test_a_file_name_that_is_not_utf8_is_that_files_problem(cli, tmp_path):
+    """Its name cannot be written in a UTF-8 report: refused on its own (exit 2); the JSON
+    report and the JUnit XML stay whole and hold the other files."""
+    folder = _folder(tmp_path / "tasks", **{"a.yaml": PASSING, "z.yaml": FAILING})
+    bad = os.fsdecode(os.fsencode(folder) + b"/bad\xff.yaml")
+    Path(bad).write_text(PASSING)
+    junit = tmp_path / "report.xml"
+    out = cli("evaluate", folder, "--format", "json", "--junit", junit)
+    assert out.returncode == 2, out.stderr
+    paths, errors = _report_and_problems(out)
+    assert [Path(p).name for p in paths] == ["a.yaml", "z.yaml"]
+    (error,) = errors
+    assert error["reason"] == "the file's path is not valid UTF-8 (byte 0xff); rename it"
+    assert error["path"].endswith("bad\\udcff.yaml")  # escaped: valid UTF-8 itself
+    cases = ET.parse(junit).getroot().findall(".//testcase")
+    assert [c.find("error") is not None for c in cases] == [False, True, False]
