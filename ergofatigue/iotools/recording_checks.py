@@ -33,6 +33,15 @@ BeyondRange = Literal["keep", "clamp"]
 MAX_STEP_JITTER = 0.01
 #: Most decimals looked for in printed time stamps (nanoseconds).
 MAX_DECIMALS = 9
+#: Time stamps lie within ±this [s] (about 31 years, the range of a load schedule's from_s):
+#: beyond it a double cannot hold a millisecond step, and differences of stamps overflow.
+MAX_TIME_S = 1e9
+#: Smallest time step [s] (1 MHz): motion capture records at a few kHz at most; below it the
+#: filter's derivatives (angle / step²) leave the range of meaningful torques.
+MIN_STEP_S = 1e-6
+#: Largest time step [s] (one frame an hour): a frame is a posture held until the next, and
+#: a sparser series is no recording of motion.
+MAX_STEP_S = 3600.0
 
 
 def _problem(path, line, column, reason) -> TaskFileError:
@@ -64,6 +73,15 @@ def _increasing(time_s: np.ndarray, path: str, first_line: int, column: str) -> 
         raise _problem(
             path, first_line, "", f"the recording has {time_s.size} frame(s); it needs at least two"
         )
+    if max(-time_s.min(), time_s.max()) > MAX_TIME_S:  # before differences that overflow
+        i = int(np.argmax(np.abs(time_s) > MAX_TIME_S))
+        raise _problem(
+            path,
+            first_line + i,
+            column,
+            f"time {float(time_s[i])} s is beyond ±{MAX_TIME_S:g} s (about 31 years); "
+            "check the time column and its unit (seconds)",
+        )
     step = np.diff(time_s)
     # Reductions first (no temporaries), the search for the first bad step only on failure.
     if step.min() <= 0:
@@ -76,7 +94,26 @@ def _increasing(time_s: np.ndarray, path: str, first_line: int, column: str) -> 
             f"time {verb}: {time_s[i]:.9g} s after "
             f"{time_s[i - 1]:.9g} s; time stamps must increase",
         )
-    return float(np.median(step))
+    median = float(np.median(step))
+    # Within the jitter a step may have of its median, a bound's own rate is accepted
+    # (stamps i·1e-6 differ by 1e-6 s only to rounding).
+    if median < MIN_STEP_S * (1 - MAX_STEP_JITTER):
+        why = "smaller steps make the accelerations (angle / step²) meaningless"
+        raise _step_problem(path, first_line, column, median, f"below {MIN_STEP_S:g} s: {why}")
+    if median > MAX_STEP_S * (1 + MAX_STEP_JITTER):
+        why = "a frame is a posture held until the next; this is no recording of motion"
+        raise _step_problem(path, first_line, column, median, f"above {MAX_STEP_S:g} s: {why}")
+    return median
+
+
+def _step_problem(path, first_line, column, median, reason) -> TaskFileError:
+    return _problem(
+        path,
+        first_line + 1,
+        column,
+        f"the median time step, {median:.6g} s, is {reason}; check the time column and its "
+        "unit (seconds)",
+    )
 
 
 def _first_jitter(time_s: np.ndarray, median: float, tolerance: float) -> int | None:

@@ -28,6 +28,7 @@ from functools import cache
 import numpy as np
 
 from ergofatigue import __version__
+from ergofatigue.errors import UsageError
 from ergofatigue.model import endurance as models
 from ergofatigue.model import fatigue
 from ergofatigue.pipeline.members import task_population
@@ -48,6 +49,11 @@ from ergofatigue.results.comparison import (
     ScheduleEstimate,
 )
 from ergofatigue.taskfile.schema import Task
+
+#: Smallest relative load (fraction of MVC) compared on its own (``compare --loads``): a
+#: millionth of MVC is no effort, every model's endurance there is beyond any shift, and far
+#: below it the power models' b0·f^b1 overflows.
+MIN_RELATIVE_LOAD = 1e-6
 
 
 def model_list() -> ModelList:
@@ -361,7 +367,15 @@ def compare_loads(
     rest_s: float | None = None,
     reference: str = models.DEFAULT_MODEL,
 ) -> ModelComparison:
-    """Compare every model over a grid of relative loads (fractions of MVC) for one joint."""
+    """Compare every model over a grid of relative loads (fractions of MVC) for one joint.
+
+    Loads below :data:`MIN_RELATIVE_LOAD` are refused (:class:`UsageError`)."""
+    low = min(relative_loads, default=MIN_RELATIVE_LOAD)
+    if low < MIN_RELATIVE_LOAD:
+        raise UsageError(
+            f"--loads: {low:g} is below {MIN_RELATIVE_LOAD:g} of MVC, the smallest relative "
+            "load compared: no effort at all, and the power models' endurance overflows there"
+        )
     names = _names(model_names, reference)
     points = [(None, None, joint, float(f)) for f in relative_loads]
     endurance, schedule_rows = _rows(

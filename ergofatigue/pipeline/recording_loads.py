@@ -19,7 +19,13 @@ from ergofatigue.body.hand_loads import forces_by_kind
 from ergofatigue.body.joints import ANATOMICAL_SIGN
 from ergofatigue.errors import TaskFileError
 from ergofatigue.iotools.recording import Recording
-from ergofatigue.taskfile.schema import Motion, Task
+from ergofatigue.taskfile.schema import (
+    MAX_FORCE_N,
+    MAX_HELD_MASS_KG,
+    LoadColumns,
+    Motion,
+    Task,
+)
 
 #: Frames per call of the Newton–Euler kernel within a chunk (its temporaries stay in cache).
 KERNEL_FRAMES = 16_384
@@ -74,16 +80,7 @@ class LoadPlan:
             }
             if self.columns["base"] is not None and spec.side == "left":
                 self.columns["base"] = self.columns["base"] * MIRROR_FORCE[:, None]
-            held = self.columns["held"]
-            if held is not None and (held < 0).any():
-                i = int(np.argmax(held < 0))
-                raise TaskFileError.single(
-                    recording.path,
-                    str(c.held_mass_kg),
-                    f"a held mass must be ≥ 0 kg (got {held[i]:g}"
-                    + (f" at t = {recording.time_s[i]:.6g} s)" if recording.resampled else ")"),
-                    None if recording.resampled else recording.first_line + i,
-                )
+            _check_columns(c, recording)
 
     def frames(self, time_s: np.ndarray, start: int, stop: int):
         """(HandLoads of frames [start, stop), per-frame extra held mass or None). A schedule
@@ -105,6 +102,29 @@ class LoadPlan:
         held = self.columns["held"]
         loads = HandLoads(c.held_mass_kg, axial, base, c.moment_nm)
         return loads, None if held is None else held[start:stop]
+
+
+def _check_columns(columns: LoadColumns, recording: Recording) -> None:
+    """Refuse a per-frame load outside the bounds the task file's own loads have (a held mass
+    of 0 to 100 kg, forces within ±10 kN): beyond them the torques mean nothing, and far
+    beyond they overflow."""
+    bounds = [(columns.held_mass_kg, 0.0, MAX_HELD_MASS_KG, "a held mass", "kg")]
+    for name in (columns.force_along_forearm_n, *(columns.force_on_hand_base_n or ())):
+        bounds.append((name, -MAX_FORCE_N, MAX_FORCE_N, "a force", "N"))
+    for name, low, high, what, unit in bounds:
+        if name is None:
+            continue
+        values = recording.columns[name]
+        if values.min() >= low and values.max() <= high:  # reductions first (no temporaries)
+            continue
+        i = int(np.argmax((values < low) | (values > high)))
+        at = f" at t = {recording.time_s[i]:.6g} s" if recording.resampled else ""
+        raise TaskFileError.single(
+            recording.path,
+            name,
+            f"{what} must be within {low:g} to {high:g} {unit} (got {values[i]:g}{at})",
+            None if recording.resampled else recording.first_line + i,
+        )
 
 
 def _schedule_table(spec: Motion):

@@ -477,6 +477,9 @@ def test_compare_table_marks_extrapolation(cli):
         (["--model", "rohmert"], "--model"),
         (["--task", str(DRILLING), "--loads", "0.3"], "one or the other"),
         (["--rest", "-1"], "--rest"),
+        # Far below it Frey-Law & Avin's b0·f^b1 overflows (issue 20: a RuntimeWarning).
+        (["--loads", "1e-300"], "below 1e-06 of MVC, the smallest relative load compared"),
+        (["--loads", "0.5,9e-7"], "--loads: 9e-07 is below"),
     ],
 )
 def test_compare_bad_values_exit_2_with_one_line(cli, args, message):
@@ -499,3 +502,12 @@ def test_parse_relative_loads(text, message):
         return
     with pytest.raises(ErgofatigueError, match=message):
         parse_relative_loads(text)
+
+
+def test_the_smallest_relative_load_compared_gives_a_clean_run(cli):
+    out = cli("compare", "--loads", str(compare.MIN_RELATIVE_LOAD), "--format", "json")
+    assert (out.returncode, out.stderr) == (0, b"")
+    (row,) = json.loads(out.stdout)["endurance"]
+    assert row["relative_load"] == compare.MIN_RELATIVE_LOAD
+    finite = [e["endurance_s"] for e in row["estimates"] if e["endurance_s"] is not None]
+    assert finite and min(finite) > 8 * 3600  # beyond a shift: no effort at all

@@ -10,6 +10,8 @@ every field described (``ergofatigue schema`` writes it as JSON Schema).
 
 from ergofatigue.taskfile.schema.fields import (
     DEFAULT_Z,
+    MAX_FORCE_N,
+    MAX_HELD_MASS_KG,
     MAX_MEMBERS,
     EnduranceModelName,
     PenaltyVariant,
@@ -38,6 +40,8 @@ from ergofatigue.taskfile.schema.task import Task, task_json_schema
 
 __all__ = [
     "DEFAULT_Z",
+    "MAX_FORCE_N",
+    "MAX_HELD_MASS_KG",
     "MAX_MEMBERS",
     "Capability",
     "Criterion",

@@ -89,11 +89,15 @@ StrengthMeanNm = Annotated[float, _finite(ge=0.01, le=2000.0)]
 StrengthSdNm = Annotated[float, _finite(ge=0.0, le=2000.0)]
 #: A torque [N·m] given per joint; 2000 N·m is beyond any human joint.
 JointTorqueNm = Annotated[float, _finite(ge=-2000.0, le=2000.0)]
+#: Largest force on the hand [N] (a tonne-force) and held mass [kg], given in the task or
+#: per frame by a recording's load columns: beyond any manual task, and far from overflow.
+MAX_FORCE_N = 1e4
+MAX_HELD_MASS_KG = 100.0
 #: A force [N] on the hand, or a component of a direction or moment vector.
-ForceN = Annotated[float, _finite(ge=-1e4, le=1e4)]
-VectorComponent = Annotated[float, _finite(ge=-1e4, le=1e4)]
+ForceN = Annotated[float, _finite(ge=-MAX_FORCE_N, le=MAX_FORCE_N)]
+VectorComponent = Annotated[float, _finite(ge=-MAX_FORCE_N, le=MAX_FORCE_N)]
 Vector3 = tuple[VectorComponent, VectorComponent, VectorComponent]
-HeldMassKg = Annotated[float, _finite(ge=0.0, le=100.0)]
+HeldMassKg = Annotated[float, _finite(ge=0.0, le=MAX_HELD_MASS_KG)]
 ToolDistanceM = Annotated[float, _finite(gt=0.0, le=1.0)]
 # Times: 1 ms of work and a 1 s shift at least (shorter times are typos, and overflow ratios).
 WorkSeconds = Annotated[float, _finite(ge=1e-3, le=1e6)]
