@@ -47,6 +47,10 @@ AngleUnit = Literal["degrees", "radians"]
 MAX_FRAMES = 50_000_000
 #: The header of an OpenSim file may have at most this many lines before ``endheader``.
 MAX_HEADER_LINES = 10_000
+#: Longest line of a recording [bytes, its line end included], header, comment or data: 1 MiB
+#: holds some 100 000 column names or numbers. Longer lines (a file with no line ends) are
+#: refused, in time linear in the file's size.
+MAX_LINE_BYTES = 1 << 20
 
 
 @dataclass
@@ -110,6 +114,16 @@ class _Layout:
 
 def _problem(path, line, column, reason) -> TaskFileError:
     return TaskFileError([Problem(str(path), column, reason, line)])
+
+
+def _long_line(path, line: int) -> TaskFileError:
+    return _problem(
+        path,
+        line,
+        "",
+        f"the line is longer than {MAX_LINE_BYTES / 2**20:g} MiB, the longest a recording "
+        "may have (is this a recording, with a line end after each row?)",
+    )
 
 
 def recording_path(task_path: str | Path, file: str) -> Path:
@@ -204,7 +218,9 @@ def _read_header(stream: io.BytesIO, path: str, fmt: RecordingFormat) -> _Layout
     keys: dict[str, Any] = {}
     opensim = fmt == "opensim"
     while True:
-        raw = stream.readline(65_536)
+        raw = stream.readline(MAX_LINE_BYTES + 1)
+        if len(raw) > MAX_LINE_BYTES:
+            raise _long_line(path, line_no + 1)
         if not raw:
             raise _problem(
                 path,
@@ -381,10 +397,32 @@ def _content_end(data: bytes) -> int:
     return len(data.rstrip(b" \t\r\n"))
 
 
+def _check_line_lengths(data: bytes, start: int, end: int, first_line: int, path: str) -> None:
+    """Refuse a line of ``data[start:end]`` longer than :data:`MAX_LINE_BYTES`, naming it.
+
+    A line that long holds a whole window of half its length that starts at a multiple of
+    the half: only windows without a line end are looked into, so the cost is one ``find``
+    per half-limit of data (plain files) and linear in the length of any long line.
+    """
+    half = MAX_LINE_BYTES // 2
+    window = start
+    while window < end:
+        if data.find(b"\n", window, min(window + half, end)) >= 0:
+            window += half
+            continue
+        line_start = data.rfind(b"\n", start, window) + 1 or start
+        # After its line end (the last line's too, which ``end`` leaves out).
+        line_end = data.find(b"\n", window) + 1 or len(data)
+        if line_end - line_start > MAX_LINE_BYTES:
+            raise _long_line(path, first_line + data.count(b"\n", start, line_start))
+        window = line_end
+
+
 def _numbers(data: bytes, layout: _Layout, path: str, index: list[int]) -> np.ndarray:
     """The wanted columns of the data rows, shape (len(index), rows), one contiguous row per
     column. Blank lines at the end of the file are no data."""
     start, end = layout.data_offset, max(_content_end(data), layout.data_offset)
+    _check_line_lengths(data, start, end, layout.first_line, path)
     rows = data.count(b"\n", start, end) + 1 if end > start else 0
     if rows > MAX_FRAMES:
         line = layout.first_line + MAX_FRAMES

@@ -297,6 +297,66 @@ def test_trailing_blanks_are_no_data(tmp_path):
     assert np.array_equal(plain.time_s, again.time_s) and plain.frames == again.frames
 
 
+# ------------------------------------------------------------------------------ long lines
+def test_a_header_of_20003_columns_is_read_whole(tmp_path):
+    """Once cut at 64 KiB: the cut line named a column twice that the file names once."""
+    t = np.arange(50) * 0.01
+    names = [f"column_{i:05d}" for i in range(20_000)]
+    rows = [f"{a:.2f},30,90," + ",".join(["0"] * 19_999) + f",{i}" for i, a in enumerate(t)]
+    header = ",".join(["time", "shoulder_flexion", "elbow_flexion", *names])
+    assert len(header) > 3 * 65_536
+    (tmp_path / "r.csv").write_text("\n".join([header, *rows]) + "\n")
+    section = {"file": "r.csv", "load_columns": {"held_mass_kg": names[-1]}}
+    rec = read(tmp_path / "r.csv", load_task(write_task(tmp_path, section)).motion)
+    assert rec.columns[names[-1]].tolist() == list(range(50))
+    assert rec.first_line == 2 and rec.angles_deg["elbow_flexion"].tolist() == [90.0] * 50
+
+
+def _long_line_file(tmp_path, where: str, length: int) -> int:
+    """A recording with one line of ``length`` bytes (its line end included): a comment
+    before the header, or the last data row (its last number padded with zeros); the line's
+    number."""
+    t, columns = _good()
+    lines = _csv_lines(t, columns)
+    if where == "comment":
+        lines.insert(0, "#" + "x" * (length - 2))
+        number = 1
+    else:
+        lines[-1] += "0" * (length - len(lines[-1]) - 1)
+        number = len(lines)
+    text = "\n".join(lines) + "\n"
+    assert len(text.splitlines(keepends=True)[number - 1]) == length
+    (tmp_path / "r.csv").write_text(text)
+    return number
+
+
+@pytest.mark.parametrize("where", ["comment", "data"])
+def test_a_line_of_the_limit_is_read_and_a_longer_one_refused(tmp_path, where):
+    _long_line_file(tmp_path, where, reader.MAX_LINE_BYTES)
+    spec = load_task(write_task(tmp_path, {"file": "r.csv"})).motion
+    rec = read(tmp_path / "r.csv", spec)
+    assert rec.frames == 100 and rec.angles_deg["elbow_flexion"][-1] == 90.0
+    number = _long_line_file(tmp_path, where, reader.MAX_LINE_BYTES + 1)
+    with pytest.raises(TaskFileError) as error:
+        read(tmp_path / "r.csv", spec)
+    (problem,) = error.value.problems
+    assert problem.line == number
+    assert problem.reason.startswith("the line is longer than 1 MiB, the longest a recording")
+
+
+@pytest.mark.parametrize("header", [True, False])
+def test_a_file_without_line_ends_is_refused_naming_its_line(tmp_path, header):
+    """Several MiB in one line (once read in quadratic time and memory): refused whole."""
+    head = "time,shoulder_flexion,elbow_flexion\n" if header else ""
+    (tmp_path / "r.csv").write_text(head + "0.01,30,90," * 400_000)
+    spec = load_task(write_task(tmp_path, {"file": "r.csv"})).motion
+    with pytest.raises(TaskFileError) as error:
+        read(tmp_path / "r.csv", spec)
+    (problem,) = error.value.problems
+    assert (problem.line, problem.field) == (2 if header else 1, "")
+    assert "longer than 1 MiB" in problem.reason
+
+
 # ------------------------------------------------------------------------------ the checks
 STEPS = st.lists(
     st.floats(0.0098, 0.0102) | st.sampled_from([0.01, 0.0, -0.01, 0.02]), min_size=1, max_size=40
