@@ -51,6 +51,9 @@ criteria:
 
 
 def generate(folder: Path, n: int, seed: int = 1) -> None:
+    """``n`` varied task files in 20 group folders below ``folder`` (also the signal tests')."""
+    for g in range(20):
+        (folder / f"group{g:02d}").mkdir(parents=True, exist_ok=True)
     rng = random.Random(seed)
     for i in range(n):
         s1, s2, s4 = rng.uniform(60, 90), rng.uniform(50, 80), rng.uniform(55, 85)
@@ -80,8 +83,6 @@ def generate(folder: Path, n: int, seed: int = 1) -> None:
 def main(n: int = 10_000, jobs: int = 2, sample: int = 20) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp) / "tasks"
-        for g in range(20):
-            (folder / f"group{g:02d}").mkdir(parents=True)
         generate(folder, n)
         report = Path(tmp) / "report.json"
         load = os.getloadavg()[0]

@@ -2,45 +2,81 @@
 5 000-task `--jobs 2` run. Every run ends within 5 s with 130 (Ctrl-C) or 128 + N, no
 traceback, no process left over, no temporary file, the old report untouched.
 
-Six interrupts rather than the issue's fifty: each is a real console-script run (~2 s with its
-start-up on a shared 2-core machine), and the whole suite has a 60 s budget; the seed makes the
-moments reproducible; more interrupts are a longer SIGNALS list.
+Fifty interrupts, SIGINT and SIGTERM, at seeded random moments of the batch's working life:
+from the report's temporary file appearing (start-up and the listing of the folder done; the
+start-up itself has its own test below) to 90 % of the report written, the last tenth left so
+that the run cannot end before the signal does. A moment is a share of the report written, not
+a time: on a loaded machine the same share is the same point of the batch. The shares are
+log-uniform (as many in the first 1 % as in the last 90 %): each run costs its start-up plus
+the work up to its moment, and the first chunks, where the pool forks and the workers start,
+are where interrupts once hung. Two runs at a time, one per core of the reference machine.
 """
 
 from __future__ import annotations
 
+import json
+import math
 import os
 import random
 import signal
 import subprocess
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT, TASKS, console_script
+from bench.bench_batch import generate
+from tests.conftest import ROOT, console_script
 
 TASK_COUNT = 5_000
-#: Ctrl-C goes to the whole process group, as a terminal sends it; the others to the CLI alone.
-SIGNALS = [signal.SIGINT, signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGINT]
-SIGNALS += [signal.SIGQUIT]
+INTERRUPTS = 50
+#: Ctrl-C goes to the whole process group, as a terminal sends it; SIGTERM to the CLI alone.
+MIXED = (signal.SIGINT, signal.SIGTERM)
+#: The moments: a share of the report written, log-uniform over [FIRST_SHARE, LAST_SHARE].
+FIRST_SHARE, LAST_SHARE = 1e-3, 0.9
+LANES = 2
 OLD = '{"old": "report"}\n'
 ENDS_WITHIN_S = 5.0
 
 
 @pytest.fixture(scope="module")
 def big(tmp_path_factory) -> Path:
+    """The 5 000-task folder, generated once (the batch bench's varied tasks)."""
     folder = tmp_path_factory.mktemp("big")
-    text = (TASKS / "drilling-3.5kg.yaml").read_bytes()
-    for i in range(TASK_COUNT):
-        (folder / f"t{i:04d}.yaml").write_bytes(text)
+    generate(folder, TASK_COUNT)
     return folder
+
+
+@pytest.fixture(scope="module")
+def report_bytes(big, tmp_path_factory) -> int:
+    """The size of the folder's whole report: one run to the end, which must be whole."""
+    report = tmp_path_factory.mktemp("whole") / "report.json"
+    done = subprocess.run(
+        [console_script(), "evaluate", str(big), "-j", "2", "-f", "json", "-o", str(report)],
+        cwd=ROOT,
+        capture_output=True,
+        check=False,
+    )
+    assert done.returncode in (0, 1), done.stderr.decode()[-2000:]
+    assert len(json.loads(report.read_bytes())["tasks"]) == TASK_COUNT
+    return report.stat().st_size
 
 
 def _start(big: Path, out: Path) -> subprocess.Popen:
     out.write_text(OLD)
     return subprocess.Popen(
-        [console_script(), "evaluate", str(big), "--jobs", "2", "--format", "json", "-o", str(out)],
+        [
+            console_script(),
+            "evaluate",
+            str(big),
+            "--jobs",
+            "2",
+            "-f",
+            "json",
+            "-o",
+            str(out),
+        ],
         cwd=ROOT,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
@@ -52,13 +88,19 @@ def _temporary(out: Path) -> list[str]:
     return [p.name for p in out.parent.iterdir() if p.name.startswith(f".{out.name}.")]
 
 
-def _wait_for_the_batch(child: subprocess.Popen, out: Path) -> None:
-    """Until the report is being written (start-up and file listing done)."""
-    deadline = time.monotonic() + 60
-    while not _temporary(out):
+def _wait_for_the_batch(child: subprocess.Popen, out: Path, share: float = 0.0, of: int = 1):
+    """Until the report is being written (start-up and file listing done) and holds
+    ``share`` of ``of`` bytes."""
+    deadline = time.monotonic() + 120
+    while not (names := _temporary(out)):
         assert child.poll() is None, child.communicate()
         assert time.monotonic() < deadline, "the batch never started"
-        time.sleep(0.01)
+        time.sleep(0.005)
+    temporary = out.parent / names[0]
+    while temporary.stat().st_size < share * of:
+        assert child.poll() is None, "the run ended before its moment"
+        assert time.monotonic() < deadline, "the batch stalled"
+        time.sleep(0.005)
 
 
 def _group_ends(pgid: int, within_s: float) -> bool:
@@ -80,32 +122,75 @@ def _stop(child: subprocess.Popen) -> None:
     child.communicate()
 
 
-@pytest.mark.parametrize("run", range(len(SIGNALS)))
-def test_an_interrupted_batch_ends_quickly_and_cleanly(big, tmp_path, run):
-    sig = SIGNALS[run]
-    out = tmp_path / "report.json"
+def _send(child: subprocess.Popen, sig: int) -> None:
+    if sig == signal.SIGINT:
+        os.killpg(child.pid, sig)
+    else:
+        child.send_signal(sig)
+
+
+def _interrupt(big: Path, folder: Path, sig: int, share: float = 0.0, of: int = 1) -> list[str]:
+    """One run interrupted by ``sig`` once ``share`` of its report (``of`` bytes) is written:
+    what went wrong ([] when it ended quickly and cleanly)."""
+    folder.mkdir()
+    out = folder / "report.json"
     child = _start(big, out)
     try:
-        _wait_for_the_batch(child, out)
-        time.sleep(random.Random(run).uniform(0.0, 1.5))
+        _wait_for_the_batch(child, out, share, of)
         sent = time.monotonic()
-        if sig == signal.SIGINT:
-            os.killpg(child.pid, sig)
-        else:
-            child.send_signal(sig)
+        _send(child, sig)
         _, stderr = child.communicate(timeout=ENDS_WITHIN_S)
         took = time.monotonic() - sent
     except BaseException:
         _stop(child)
         raise
-    assert _group_ends(child.pid, 1.0), "a worker outlived the run"
-    expected = 130 if sig == signal.SIGINT else 128 + sig
-    assert child.returncode == expected, (child.returncode, stderr.decode())
-    assert took < ENDS_WITHIN_S
-    assert b"Traceback" not in stderr and b"Error" not in stderr, stderr.decode()
-    assert stderr.decode().startswith("ergofatigue: interrupted")
-    assert _temporary(out) == []
-    assert out.read_text() == OLD
+    text = stderr.decode()
+    checks = {
+        "a worker outlived the run": _group_ends(child.pid, 1.0),
+        f"exit code {child.returncode}": child.returncode == 128 + sig,
+        f"took {took:.2f} s": took < ENDS_WITHIN_S,
+        f"stderr: {text[-500:]!r}": "Traceback" not in text
+        and "Error" not in text
+        and text.startswith("ergofatigue: interrupted"),
+        f"temporary files {_temporary(out)}": _temporary(out) == [],
+        "the old report was replaced": out.read_text() == OLD,
+    }
+    return [what for what, ok in checks.items() if not ok]
+
+
+def moments(count: int, seed: int = 20) -> list[tuple[int, float]]:
+    """(signal, share of the report written) of each interrupt, reproducible."""
+    rng = random.Random(seed)
+    low, high = math.log(FIRST_SHARE), math.log(LAST_SHARE)
+    return [(MIXED[i % 2], math.exp(rng.uniform(low, high))) for i in range(count)]
+
+
+def test_the_moments_cover_the_batchs_working_life():
+    drawn = sorted(share for _, share in moments(INTERRUPTS))
+    assert drawn[0] < 0.005 and drawn[-1] > 0.6  # the first chunks and the last ones
+    assert sum(share > 0.1 for share in drawn) >= INTERRUPTS // 4
+
+
+@pytest.mark.slow
+def test_fifty_interrupts_end_quickly_and_cleanly(big, report_bytes, tmp_path):
+    runs = moments(INTERRUPTS)
+    with ThreadPoolExecutor(LANES) as lanes:
+        found = lanes.map(
+            lambda i: _interrupt(big, tmp_path / f"run{i:02d}", *runs[i], of=report_bytes),
+            range(len(runs)),
+        )
+        failures = {
+            f"run {i} ({signal.Signals(runs[i][0]).name} at {runs[i][1]:.2%}): {problems}"
+            for i, problems in enumerate(found)
+            if problems
+        }
+    assert not failures, "\n".join(sorted(failures))
+
+
+@pytest.mark.parametrize("sig", [signal.SIGHUP, signal.SIGQUIT])
+def test_hangup_and_quit_end_as_cleanly(big, tmp_path, sig):
+    """As soon as the report is opened: the pool is being forked."""
+    assert _interrupt(big, tmp_path / "run", sig) == []
 
 
 def test_workers_end_with_a_parent_killed_outright(big, tmp_path):
