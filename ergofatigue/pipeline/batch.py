@@ -104,11 +104,12 @@ def _entry_is_folder(entry: os.DirEntry[str]) -> bool:
 
 
 def _entry_may_be_file(entry: os.DirEntry[str]) -> bool:
-    """A regular file, a link to one, or a name whose status cannot be read (a symlink loop,
-    a path over the length limit): reading it then reports why, in the file's place, and the
-    rest of the batch goes on. Links to nothing are no task file."""
+    """A regular file, a link to one, a special file (a FIFO, a socket, a device) or a name
+    whose status cannot be read (a symlink loop, a path over the length limit): reading it
+    then reports why, in the file's place, and the rest of the batch goes on. Links to
+    nothing or to a folder are no task file."""
     try:
-        return entry.is_file()
+        return entry.is_file() or not entry.is_symlink()
     except OSError:
         return True
 

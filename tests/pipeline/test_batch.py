@@ -379,3 +379,26 @@ def test_a_file_name_that_is_not_utf8_is_that_files_problem(cli, tmp_path):
     assert error["path"].endswith("bad\\udcff.yaml")  # escaped: valid UTF-8 itself
     cases = ET.parse(junit).getroot().findall(".//testcase")
     assert [c.find("error") is not None for c in cases] == [False, True, False]
+
+
+def test_an_unreadable_file_on_the_command_line_spares_the_others(cli, tmp_path, monkeypatch):
+    """`evaluate secret.yaml box.yaml` as a user who may not read secret.yaml. Root reads any
+    file, so the refusal is simulated where the file is opened."""
+    from ergofatigue.iotools import regular_file
+
+    folder = _folder(tmp_path, **{"secret.yaml": PASSING, "box.yaml": FAILING})
+    opening = os.open
+
+    def refusing(path, *args, **kwargs):
+        if str(path).endswith("secret.yaml"):
+            raise PermissionError(13, "Permission denied", str(path))
+        return opening(path, *args, **kwargs)
+
+    monkeypatch.setattr(regular_file.os, "open", refusing)
+    out = cli("evaluate", folder / "secret.yaml", folder / "box.yaml", "--format", "json")
+    assert out.returncode == 2, out.stderr
+    paths, errors = _report_and_problems(out)
+    assert [Path(p).name for p in paths] == ["box.yaml"]
+    assert [(Path(e["path"]).name, e["reason"]) for e in errors] == [
+        ("secret.yaml", "cannot read the file: Permission denied")
+    ]

@@ -65,11 +65,15 @@ def test_a_fifo_task_file_through_the_console_script(tmp_path):
 
 
 def test_a_fifo_inside_a_batch_folder_does_not_block(tmp_path):
+    """Nor is it skipped in silence: a task file the batch cannot read is its problem."""
     os.mkfifo(tmp_path / "pipe.yaml")
     (tmp_path / "box.yaml").write_text(TASK)
     out = run_cli("evaluate", ".", "--format", "csv", cwd=tmp_path, timeout=30)
     assert b"Fuselage drilling" in out.stdout
-    assert b"Traceback" not in out.stderr
+    assert out.returncode == 2 and b"Traceback" not in out.stderr
+    assert out.stderr.decode().splitlines()[0] == (
+        "pipe.yaml: cannot read the file: it is a FIFO (named pipe), not a regular file"
+    )
 
 
 def test_a_fifo_strength_table_is_refused_without_blocking(tmp_path):
