@@ -14,7 +14,7 @@ from pydantic import BaseModel
 
 from ergofatigue.errors import ErgofatigueError, Problem
 from ergofatigue.iotools.atomic import check_target, write_atomic
-from ergofatigue.pipeline.batch import TASK_SUFFIXES
+from ergofatigue.pipeline.batch import TASK_SUFFIXES, is_folder
 from ergofatigue.render import plots, tables, terminal
 
 EXIT_OK, EXIT_CRITERIA, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
@@ -65,7 +65,7 @@ def check_outputs(inputs: Iterable[Path], **targets: Path | None) -> None:
     folders: list[str] = []
     files: list[str] = []
     for path in inputs:
-        (folders if path.is_dir() else files).append(os.path.realpath(path))
+        (folders if is_folder(path) else files).append(os.path.realpath(path))
     for option, path in given.items():
         flag = "--" + option.replace("_", "-")
         check_target(path)

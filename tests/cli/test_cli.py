@@ -237,3 +237,33 @@ def test_the_console_script_collects_garbage_again_after_its_imports():
     )
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, check=True)
     assert done.stdout.split() == [b"True", b"True"]
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["evaluate", "{p}"],
+        ["evaluate", "{p}", "--output", "{out}"],
+        ["validate", "{p}"],
+        ["schedule", "--task", "{p}"],
+        ["compare", "--task", "{p}"],
+        ["optimize", "{p}"],
+        ["capability", "{p}"],
+    ],
+)
+def test_a_name_over_the_length_limit_is_a_problem_of_that_file(cli, tmp_path, argv):
+    """A path component over 255 bytes (ENAMETOOLONG from every status call): one line naming
+    the file, exit 2, as for a missing file; never an internal error (exit 3)."""
+    path = tmp_path / ("a" * 300 + ".yaml")
+    out = tmp_path / "report.json"
+    done = cli(*(a.format(p=path, out=out) for a in argv))
+    assert done.returncode == 2, done.stderr
+    assert (
+        done.stderr.decode().splitlines()[0] == f"{path}: cannot read the file: File name too long"
+    )
+    if "--output" in argv:  # the report lists it, as it lists any file it could not read
+        (error,) = json.loads(out.read_text())["errors"]
+        assert (
+            error["path"] == str(path)
+            and error["reason"] == "cannot read the file: File name too long"
+        )
