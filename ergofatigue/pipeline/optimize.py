@@ -449,17 +449,21 @@ def _refine(
     if not high > low:
         return None
     w, s_max, d_max = scale.weights, scale.stress_max, scale.discomfort_max
+    # An unreachable distance between two reachable ones (off the arm's plane) is worse than
+    # the grid's best, but finite: Brent's parabolic step on inf computes inf - inf (NaN, with
+    # RuntimeWarnings); the check after the search rejects a minimum there.
+    unreachable = best_value + 1.0 + abs(best_value)
 
     def along(distance):
         e = _evaluate(setup, [distance])
         if np.isnan(e.stress[0]):
-            return math.inf
+            return unreachable
         return float(
             objective(e.stress, e.discomfort, weights=w, stress_max=s_max, discomfort_max=d_max)[0]
         )
 
     found = minimize_scalar(along, bounds=(low, high), method="bounded", options={"xatol": 1e-6})
-    if not (math.isfinite(found.fun) and found.fun <= best_value):
+    if not found.fun <= best_value:
         return None
     e = _evaluate(setup, [found.x])
     return _row(setup, float(found.x), e, 0, w, s_max, d_max)

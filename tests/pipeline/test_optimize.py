@@ -498,3 +498,17 @@ def test_a_loaded_joint_without_strength_is_named_in_the_notes():
     result = posture.optimize_task(task_from_data(data))
     assert any(n.startswith("elbow_flexion is loaded") for n in result.notes), result.notes
     assert all(set(r.relative_load) == {"shoulder_flexion"} for r in result.rows)
+
+
+def test_an_off_plane_search_near_the_edge_of_reach_runs_clean():
+    """Off the arm's plane (lateral 0.2 m) with a 0.5 mm step, the refinement's bracket holds
+    distances the solver cannot reach: the search treats them as worse than the grid's best,
+    without the inf − inf of Brent's parabolic step (RuntimeWarnings, errors under pytest)."""
+    data = yaml.safe_load(SWEEP.read_text(encoding="utf-8"))
+    data["optimize"]["target"]["lateral_m"] = 0.2
+    data["optimize"]["distance_m"] = {"start": 0.305, "stop": 0.311, "step": 0.0005}
+    data["unevaluated"] = sorted(set(ACTIONS) - {"shoulder_flexion", "elbow_flexion"})
+    result = posture.optimize_task(task_from_data(data, "off-plane"), "off-plane")
+    grid_best = min(r.objective for r in result.rows if r.objective is not None)
+    assert result.optimum.objective == grid_best
+    assert result.refined is None or result.refined.objective <= grid_best
