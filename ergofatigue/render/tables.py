@@ -116,18 +116,33 @@ def matrix_rows(
     ]
 
 
+def visible(text: str) -> str:
+    """``text`` with control characters (an ESC that would start a terminal escape sequence,
+    NUL, line breaks inside a name) written as visible escapes (``\\x1b``): a name in a task
+    file never drives the terminal that shows a table, nor breaks a Markdown row."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
+def _markdown_cell(text: str) -> str:
+    """A table cell of Markdown: visible, and a ``|`` that would end the cell escaped."""
+    return visible(text).replace("|", "\\|")
+
+
 def sections_markdown(sections: Sequence[Section]) -> str:
     lines = []
     for section in sections:
-        lines += [f"### {section.title}", ""]
+        lines += [f"### {visible(section.title)}", ""]
         if section.caption:
-            lines += [section.caption, ""]
+            lines += [visible(section.caption), ""]
         # A line break inside a header would end the Markdown table row.
         lines.append("| " + " | ".join(c.header.replace("\n", " ") for c in section.columns) + " |")
         lines.append("|" + "|".join("---:" if c.numeric else ":---" for c in section.columns) + "|")
         for row in section.rows:
-            lines.append("| " + " | ".join(c.format(row[c.key]) for c in section.columns) + " |")
-        lines += [f"> {note}" for note in section.notes]
+            cells = (_markdown_cell(c.format(row[c.key])) for c in section.columns)
+            lines.append("| " + " | ".join(cells) + " |")
+        lines += [f"> {visible(note)}" for note in section.notes]
         lines.append("")
     return "\n".join(lines)
 

@@ -12,16 +12,7 @@ import io
 from collections.abc import Sequence
 from typing import Any
 
-from ergofatigue.render.tables import Column, Section
-
-
-def visible(text: str) -> str:
-    """``text`` with control characters (an ESC that would start a terminal escape sequence,
-    NUL, line breaks inside a name) written as visible escapes (``\\x1b``): a name in a task
-    file never drives the terminal."""
-    if text.isprintable():
-        return text
-    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+from ergofatigue.render.tables import Column, Section, visible
 
 
 def print_sections(sections: Sequence[Section], console: Any) -> None:

@@ -8,8 +8,9 @@ import os
 import re
 
 import pytest
+import yaml
 
-from ergofatigue.render import terminal
+from ergofatigue.render import tables, terminal
 from tests.conftest import ROOT, TASKS, console_script, run_main
 from tests.golden.cases import cases
 
@@ -145,7 +146,7 @@ def test_the_width_arithmetic_agrees_with_richs_measurement():
     sections += comparison.models_sections(compare.model_list())
     for section in sections:
         cells = [
-            [terminal.visible(c.format(r[c.key])) for r in section.rows] for c in section.columns
+            [tables.visible(c.format(r[c.key])) for r in section.rows] for c in section.columns
         ]
         headers = [c.header for c in section.columns]
         for indices in (list(range(len(headers))), [0], list(range(min(3, len(headers))))):
@@ -156,3 +157,24 @@ def test_the_width_arithmetic_agrees_with_richs_measurement():
                 for i in indices
             )
             assert measured.minimum == needed, (section.title, indices)
+
+
+def test_markdown_writes_control_characters_of_names_visibly(cli, tmp_path):
+    """A task name with a terminal escape: the Markdown report shows it as text (``\\x1b``), so
+    it does not drive the terminal the report is printed on."""
+    task = tmp_path / "named.yaml"
+    data = yaml.safe_load((TASKS / "drilling-3.5kg.yaml").read_text(encoding="utf-8"))
+    data["name"] = "red \x1b[31m | bar"
+    task.write_text(yaml.safe_dump(data), encoding="utf-8")
+    done = cli("evaluate", task, "--format", "markdown")
+    out = done.stdout.decode()
+    assert "\x1b" not in out and "### red \\x1b[31m | bar" in out, out[:300]
+
+
+def test_a_markdown_cell_keeps_its_row_whole():
+    """A pipe or a line break in a cell (a file name, a task name) would end the cell or the
+    row of a Markdown table: the pipe is escaped, the line break written visibly."""
+    column = tables.Column("File", "path", numeric=False)
+    section = tables.Section("t", [column], [{"path": "a|b\nc.yaml"}])
+    row = tables.sections_markdown([section]).splitlines()[4]
+    assert row == "| a\\|b\\nc.yaml |"
