@@ -71,6 +71,21 @@ def signals_end_the_run() -> Iterator[None]:
             signal.signal(number, handler)
 
 
+@contextmanager
+def signals_held() -> Iterator[None]:
+    """Hold Ctrl-C and the ending signals back while the block runs; one that arrives meanwhile
+    is delivered when it ends. For steps that must not be cut in two (a temporary file created
+    but not yet known to its cleanup; workers forked before they set their handlers)."""
+    if not hasattr(signal, "pthread_sigmask"):  # Windows: no signal masks
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, *ENDING_SIGNALS})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def _refuse(path: str | Path, why: str) -> ErgofatigueError:
     return ErgofatigueError(f"{path}: cannot write the report: {why}")
 
@@ -141,11 +156,14 @@ def open_atomic(path: str | Path, *, binary: bool = False) -> Iterator[IO[Any]]:
             yield from _write_directly(path, binary)
             return
         target = Path(os.path.realpath(path))  # a link's target is replaced, not the link
+        tmp = None
         try:
-            fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        except OSError as error:
-            raise _refuse(path, error.strerror or str(error)) from None
-        try:
+            # Held until the file is known to the cleanup below: a signal handled between its
+            # creation and the assignment would leave it behind.
+            with signals_held():
+                fd, tmp = tempfile.mkstemp(
+                    prefix=f".{target.name}.", suffix=".tmp", dir=target.parent
+                )
             with _stream(fd, binary) as stream:
                 # mkstemp makes the file private (0600); a report gets the usual mode, or the
                 # mode of the file it replaces.
@@ -155,10 +173,11 @@ def open_atomic(path: str | Path, *, binary: bool = False) -> Iterator[IO[Any]]:
                 os.fsync(stream.fileno())
             os.replace(tmp, target)
         except BaseException as error:
-            try:
-                os.unlink(tmp)
-            except FileNotFoundError:
-                pass
+            if tmp is not None:
+                try:
+                    os.unlink(tmp)
+                except FileNotFoundError:
+                    pass
             if isinstance(error, OSError):
                 raise _refuse(path, error.strerror or str(error)) from None
             raise
