@@ -9,7 +9,8 @@ that the run cannot end before the signal does. A moment is a share of the repor
 a time: on a loaded machine the same share is the same point of the batch. The shares are
 log-uniform (as many in the first 1 % as in the last 90 %): each run costs its start-up plus
 the work up to its moment, and the first chunks, where the pool forks and the workers start,
-are where interrupts once hung. Two runs at a time, one per core of the reference machine.
+are where interrupts once hung. One run at a time in each of five tests, which the test runner
+spreads over its processes.
 """
 
 from __future__ import annotations
@@ -20,8 +21,8 @@ import os
 import random
 import signal
 import subprocess
+import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -35,7 +36,8 @@ INTERRUPTS = 50
 MIXED = (signal.SIGINT, signal.SIGTERM)
 #: The moments: a share of the report written, log-uniform over [FIRST_SHARE, LAST_SHARE].
 FIRST_SHARE, LAST_SHARE = 1e-3, 0.9
-LANES = 2
+#: The interrupts run in this many tests (each a tenth of the moments, every fifth one).
+BLOCKS = 5
 OLD = '{"old": "report"}\n'
 ENDS_WITHIN_S = 5.0
 
@@ -172,19 +174,18 @@ def test_the_moments_cover_the_batchs_working_life():
 
 
 @pytest.mark.slow
-def test_fifty_interrupts_end_quickly_and_cleanly(big, report_bytes, tmp_path):
+@pytest.mark.parametrize("block", range(BLOCKS))
+def test_fifty_interrupts_end_quickly_and_cleanly(big, report_bytes, tmp_path, block):
+    """The fifty moments in BLOCKS blocks, one run at a time in each: the test runner spreads
+    the blocks over its processes (one per core), so the suite does not wait on one of them."""
     runs = moments(INTERRUPTS)
-    with ThreadPoolExecutor(LANES) as lanes:
-        found = lanes.map(
-            lambda i: _interrupt(big, tmp_path / f"run{i:02d}", *runs[i], of=report_bytes),
-            range(len(runs)),
-        )
-        failures = {
-            f"run {i} ({signal.Signals(runs[i][0]).name} at {runs[i][1]:.2%}): {problems}"
-            for i, problems in enumerate(found)
-            if problems
-        }
-    assert not failures, "\n".join(sorted(failures))
+    failures = []
+    for i in range(block, INTERRUPTS, BLOCKS):
+        problems = _interrupt(big, tmp_path / f"run{i:02d}", *runs[i], of=report_bytes)
+        if problems:
+            name = signal.Signals(runs[i][0]).name
+            failures.append(f"run {i} ({name} at {runs[i][1]:.2%}): {problems}")
+    assert not failures, "\n".join(failures)
 
 
 @pytest.mark.parametrize("sig", [signal.SIGHUP, signal.SIGQUIT])
@@ -208,11 +209,24 @@ def test_workers_end_with_a_parent_killed_outright(big, tmp_path):
     assert out.read_text() == OLD  # only the hidden temporary file may be left
 
 
-# From 0.15 s: CPython has started and ergofatigue.console holds Ctrl-C back. Earlier, the
-# interrupt lands in the interpreter's own start-up or the console-script wrapper pip writes,
-# before any code of ours runs (measured: 3 of 8 runs at 0.05 s), which no program can quieten.
-@pytest.mark.parametrize("delay_s", [0.15, 0.25, 0.4, 0.6])
-def test_ctrl_c_during_start_up_is_as_quiet(big, delay_s):
+@pytest.fixture(scope="module")
+def interpreter_start_s() -> float:
+    """How long this interpreter takes to start and run nothing, now (median of three): on a
+    busy machine (the test runner's other process) it is several times the idle 0.03 s."""
+    times = []
+    for _ in range(3):
+        start = time.monotonic()
+        subprocess.run([sys.executable, "-c", "pass"], check=True)
+        times.append(time.monotonic() - start)
+    return sorted(times)[1]
+
+
+# After the interpreter's own start-up: ergofatigue.console then holds Ctrl-C back. During it,
+# the interrupt lands in CPython's start-up or in the console-script wrapper pip writes, before
+# any code of ours runs (measured: 3 of 8 runs at 0.05 s on an idle machine, and at 0.15 s
+# with the suite's other process busy), which no program can quieten.
+@pytest.mark.parametrize("after_s", [0.05, 0.15, 0.3, 0.5])
+def test_ctrl_c_during_start_up_is_as_quiet(big, interpreter_start_s, after_s):
     """While the command line is still being imported (ergofatigue.console catches it)."""
     child = subprocess.Popen(
         [console_script(), "evaluate", str(big), "--jobs", "2", "--format", "csv"],
@@ -222,7 +236,7 @@ def test_ctrl_c_during_start_up_is_as_quiet(big, delay_s):
         start_new_session=True,
     )
     try:
-        time.sleep(delay_s)
+        time.sleep(interpreter_start_s + after_s)
         os.killpg(child.pid, signal.SIGINT)
         _, stderr = child.communicate(timeout=ENDS_WITHIN_S)
     except BaseException:

@@ -65,6 +65,9 @@ JARGON = (
 )
 
 OUTCOMES: Counter = Counter()
+#: The last test reads what the others counted in this process: with several test processes,
+#: the whole module runs in one of them, in order.
+pytestmark = pytest.mark.xdist_group("fuzz")
 
 
 def fuzz_settings(examples: int):
