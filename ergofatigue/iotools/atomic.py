@@ -72,18 +72,30 @@ def signals_end_the_run() -> Iterator[None]:
 
 
 @contextmanager
-def signals_held() -> Iterator[None]:
-    """Hold Ctrl-C and the ending signals back while the block runs; one that arrives meanwhile
-    is delivered when it ends. For steps that must not be cut in two (a temporary file created
-    but not yet known to its cleanup; workers forked before they set their handlers)."""
-    if not hasattr(signal, "pthread_sigmask"):  # Windows: no signal masks
+def _signals_deferred() -> Iterator[None]:
+    """Ctrl-C and the ending signals wait while the block runs and are handled, as they would
+    have been, when it ends (main thread only: where Python runs signal handlers). A signal
+    mask would not do: with other threads (a process pool's), the kernel gives a signal to a
+    thread that does not block it, and Python runs the handler in the main thread at once."""
+    if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, *ENDING_SIGNALS})
+    numbers = (signal.SIGINT, *ENDING_SIGNALS)
+    arrived: list[int] = []
+    handlers: dict[int, Any] = {
+        n: signal.signal(n, lambda signum, frame: arrived.append(signum)) for n in numbers
+    }
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        for number, handler in handlers.items():
+            signal.signal(number, handler)
+        for signum in arrived[:1]:  # the first ends the run; a second would change nothing
+            handler = handlers[signum]
+            if callable(handler):
+                handler(signum, None)
+            elif handler == signal.SIG_DFL:
+                signal.raise_signal(signum)
 
 
 def _refuse(path: str | Path, why: str) -> ErgofatigueError:
@@ -160,7 +172,7 @@ def open_atomic(path: str | Path, *, binary: bool = False) -> Iterator[IO[Any]]:
         try:
             # Held until the file is known to the cleanup below: a signal handled between its
             # creation and the assignment would leave it behind.
-            with signals_held():
+            with _signals_deferred():
                 fd, tmp = tempfile.mkstemp(
                     prefix=f".{target.name}.", suffix=".tmp", dir=target.parent
                 )

@@ -13,12 +13,13 @@ import signal
 import threading
 import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
 from ergofatigue import __version__
 from ergofatigue.errors import Problem, TaskFileError
-from ergofatigue.iotools.atomic import ENDING_SIGNALS, signals_held
+from ergofatigue.iotools.atomic import ENDING_SIGNALS
 from ergofatigue.pipeline.evaluate import evaluate_many
 from ergofatigue.pipeline.members import task_population
 from ergofatigue.results.evaluation import TaskResult
@@ -268,6 +269,20 @@ def _exit_with(parent_pid: int) -> None:
     os._exit(1)
 
 
+@contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """Block Ctrl-C and the ending signals while workers are forked, so that none arrives
+    before a worker's :func:`_worker` has set its handlers; the parent gets them after."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, *ENDING_SIGNALS})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def _chunk_outcomes(chunks: list[list[str]], jobs: int) -> Iterator[list[Outcome]]:
     if jobs <= 1 or len(chunks) < 2:
         yield from map(evaluate_chunk, chunks)
@@ -280,9 +295,7 @@ def _chunk_outcomes(chunks: list[list[str]], jobs: int) -> Iterator[list[Outcome
         max_workers=min(jobs, len(chunks)), initializer=_worker, initargs=(os.getpid(),)
     )
     try:
-        # Held while the workers are forked, so that none arrives before a worker's _worker
-        # has set its handlers; the parent gets them after.
-        with signals_held():
+        with _signals_blocked():
             results = pool.map(evaluate_chunk, chunks)  # forks the workers, submits every chunk
         yield from results
     except GeneratorExit:
