@@ -80,22 +80,39 @@ def _signals_deferred() -> Iterator[None]:
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    numbers = (signal.SIGINT, *ENDING_SIGNALS)
     arrived: list[int] = []
-    handlers: dict[int, Any] = {
-        n: signal.signal(n, lambda signum, frame: arrived.append(signum)) for n in numbers
-    }
+    handlers: dict[int, Any] = {}
+    over = False
+
+    def defer(signum: int, frame: Any) -> None:
+        if over:  # a signal between the end and its handler's restoring: handled as usual
+            _handle(signum, handlers[signum])
+        else:
+            arrived.append(signum)
+
     try:
+        # One at a time inside the `try`, each handler known before it is replaced: a signal
+        # between two of them is deferred by the first ones and handled as usual by the
+        # others, and the `finally` restores all it replaced.
+        for number in (int(signal.SIGINT), *map(int, ENDING_SIGNALS)):
+            handlers[number] = signal.getsignal(number)
+            signal.signal(number, defer)
         yield
     finally:
+        over = True
         for number, handler in handlers.items():
             signal.signal(number, handler)
-        for signum in arrived[:1]:  # the first ends the run; a second would change nothing
-            handler = handlers[signum]
-            if callable(handler):
-                handler(signum, None)
-            elif handler == signal.SIG_DFL:
-                signal.raise_signal(signum)
+        for signum in arrived:  # the first one not ignored ends the run (it raises)
+            _handle(signum, handlers[signum])
+
+
+def _handle(signum: int, handler: Any) -> None:
+    """Do what ``handler`` (as :func:`signal.signal` returned it) does with ``signum``."""
+    if callable(handler):
+        handler(signum, None)
+    elif handler == signal.SIG_DFL:
+        signal.signal(signum, signal.SIG_DFL)
+        signal.raise_signal(signum)
 
 
 def _refuse(path: str | Path, why: str) -> ErgofatigueError:
@@ -168,15 +185,16 @@ def open_atomic(path: str | Path, *, binary: bool = False) -> Iterator[IO[Any]]:
             yield from _write_directly(path, binary)
             return
         target = Path(os.path.realpath(path))  # a link's target is replaced, not the link
-        tmp = None
+        tmp, stream = None, None
         try:
-            # Held until the file is known to the cleanup below: a signal handled between its
-            # creation and the assignment would leave it behind.
+            # Held until the file and its stream are known to the cleanup below: a signal
+            # handled between the file's creation and the assignment would leave it behind.
             with _signals_deferred():
                 fd, tmp = tempfile.mkstemp(
                     prefix=f".{target.name}.", suffix=".tmp", dir=target.parent
                 )
-            with _stream(fd, binary) as stream:
+                stream = _stream(fd, binary)
+            with stream:
                 # mkstemp makes the file private (0600); a report gets the usual mode, or the
                 # mode of the file it replaces.
                 os.chmod(tmp, _mode_for(target))
@@ -185,6 +203,8 @@ def open_atomic(path: str | Path, *, binary: bool = False) -> Iterator[IO[Any]]:
                 os.fsync(stream.fileno())
             os.replace(tmp, target)
         except BaseException as error:
+            if stream is not None:  # closed already, unless a signal came before `with`
+                stream.close()
             if tmp is not None:
                 try:
                     os.unlink(tmp)

@@ -107,11 +107,16 @@ def _entry_may_be_file(entry: os.DirEntry[str]) -> bool:
     """A regular file, a link to one, a special file (a FIFO, a socket, a device) or a name
     whose status cannot be read (a symlink loop, a path over the length limit): reading it
     then reports why, in the file's place, and the rest of the batch goes on. Links to
-    nothing or to a folder are no task file."""
+    nothing or to a folder are no task file; a link to a special file is one."""
     try:
-        return entry.is_file() or not entry.is_symlink()
+        if not entry.is_symlink():
+            return True
+        os.stat(entry.path)
+    except FileNotFoundError:
+        return False  # a link to nothing
     except OSError:
         return True
+    return not entry.is_dir()
 
 
 def _suffix(name: str) -> str:

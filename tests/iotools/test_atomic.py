@@ -36,3 +36,47 @@ def test_a_signal_as_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeyp
     assert sorted(p.name for p in tmp_path.iterdir()) == ["report.json"]
     assert target.read_text() == "old\n"
     assert signal.getsignal(sig) == handler  # the run's handlers are gone again
+
+
+def test_an_ignored_ctrl_c_does_not_hide_a_termination(tmp_path, monkeypatch):
+    """Ctrl-C ignored (a job started in the background) and SIGTERM in the same moment: the
+    deferred SIGINT does nothing, the SIGTERM still ends the run."""
+    made = tempfile.mkstemp
+
+    def mkstemp_then_signals(*args, **kwargs):
+        created = made(*args, **kwargs)
+        os.kill(os.getpid(), signal.SIGINT)
+        os.kill(os.getpid(), signal.SIGTERM)
+        return created
+
+    monkeypatch.setattr(tempfile, "mkstemp", mkstemp_then_signals)
+    ignored = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with pytest.raises(atomic.Terminated):
+            with atomic.open_atomic(tmp_path / "report.json") as stream:
+                stream.write("new\n")
+    finally:
+        signal.signal(signal.SIGINT, ignored)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_signal_while_the_handlers_are_swapped_leaves_them_restored(tmp_path, monkeypatch):
+    """SIGTERM right after Ctrl-C's deferring handler is set, before its own is: the run ends
+    and Ctrl-C's handler is the original again (not a deferring one for the rest of the
+    process)."""
+    original = signal.getsignal(signal.SIGINT)
+    swap = signal.signal
+
+    def swap_then_signal(number, handler):
+        previous = swap(number, handler)
+        if number == signal.SIGINT and handler is not original:
+            os.kill(os.getpid(), signal.SIGTERM)
+        return previous
+
+    monkeypatch.setattr(signal, "signal", swap_then_signal)
+    with pytest.raises(atomic.Terminated):
+        with atomic.open_atomic(tmp_path / "report.json") as stream:
+            stream.write("new\n")
+    monkeypatch.undo()
+    assert signal.getsignal(signal.SIGINT) == original
+    assert list(tmp_path.iterdir()) == []

@@ -76,6 +76,18 @@ def test_a_fifo_inside_a_batch_folder_does_not_block(tmp_path):
     )
 
 
+def test_a_link_to_a_fifo_inside_a_batch_folder_is_its_problem_too(tmp_path):
+    """A link to a special file is read as a task file (and refused), never skipped."""
+    os.mkfifo(tmp_path / "pipe")
+    (tmp_path / "link.yaml").symlink_to(tmp_path / "pipe")
+    (tmp_path / "box.yaml").write_text(TASK)
+    out = run_cli("validate", ".", cwd=tmp_path, timeout=30)
+    assert out.returncode == 2 and b"Traceback" not in out.stderr
+    assert out.stderr.decode().splitlines()[0] == (
+        "link.yaml: cannot read the file: it is a FIFO (named pipe), not a regular file"
+    )
+
+
 def test_a_fifo_strength_table_is_refused_without_blocking(tmp_path):
     os.mkfifo(tmp_path / "table.csv")
     text = TASK.replace(
