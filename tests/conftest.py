@@ -26,6 +26,19 @@ def console_script() -> str:
     return found
 
 
+def read_terminal(leader: int) -> bytes:
+    """Everything written to a pseudo-terminal until its child side is closed."""
+    received = b""
+    while True:
+        try:
+            data = os.read(leader, 65536)
+        except OSError:  # EIO: the child closed the terminal
+            return received
+        if not data:
+            return received
+        received += data
+
+
 def run_cli(
     *args: str, cwd: Path = ROOT, input_bytes: bytes | None = None, timeout: float = 60
 ) -> subprocess.CompletedProcess:

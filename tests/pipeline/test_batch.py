@@ -184,7 +184,7 @@ def _run_with_stderr_on_a_terminal(args, env):
     import pty
     import subprocess
 
-    from tests.conftest import console_script
+    from tests.conftest import console_script, read_terminal
 
     leader, follower = pty.openpty()
     process = subprocess.Popen(
@@ -195,15 +195,7 @@ def _run_with_stderr_on_a_terminal(args, env):
     from concurrent.futures import ThreadPoolExecutor
 
     drained = ThreadPoolExecutor(1).submit(process.stdout.read)
-    received = b""
-    while True:
-        try:
-            data = os.read(leader, 65536)
-        except OSError:  # EIO: the child closed the terminal
-            break
-        if not data:
-            break
-        received += data
+    received = read_terminal(leader)
     stdout = drained.result(timeout=120)
     process.wait(timeout=120)
     process.stdout.close()

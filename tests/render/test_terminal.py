@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from ergofatigue.render import tables, terminal
-from tests.conftest import ROOT, TASKS, console_script, run_main
+from tests.conftest import ROOT, TASKS, console_script, read_terminal, run_main
 from tests.golden.cases import cases
 
 #: Every command's table output: the golden cases (the whole library once, in evaluate-all, not
@@ -117,15 +117,7 @@ def test_the_console_script_on_an_80_column_terminal():
         [console_script(), "models"], stdout=follower, stderr=follower, env=env, cwd=ROOT
     )
     os.close(follower)
-    received = b""
-    while True:
-        try:
-            data = os.read(leader, 65536)
-        except OSError:  # EIO: the child closed the terminal
-            break
-        if not data:
-            break
-        received += data
+    received = read_terminal(leader)
     assert process.wait(timeout=60) == 0
     os.close(leader)
     text = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", received.decode())  # styles (bold), not text
