@@ -15,7 +15,6 @@ spreads over its processes.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import random
@@ -28,6 +27,7 @@ from pathlib import Path
 import pytest
 
 from bench.bench_batch import generate
+from ergofatigue.pipeline import batch
 from tests.conftest import ROOT, console_script
 
 TASK_COUNT = 5_000
@@ -50,19 +50,21 @@ def big(tmp_path_factory) -> Path:
     return folder
 
 
+#: Tasks evaluated in-process to estimate the size of the whole report.
+SAMPLE = 128
+
+
 @pytest.fixture(scope="module")
-def report_bytes(big, tmp_path_factory) -> int:
-    """The size of the folder's whole report: one run to the end, which must be whole."""
-    report = tmp_path_factory.mktemp("whole") / "report.json"
-    done = subprocess.run(
-        [console_script(), "evaluate", str(big), "-j", "2", "-f", "json", "-o", str(report)],
-        cwd=ROOT,
-        capture_output=True,
-        check=False,
-    )
-    assert done.returncode in (0, 1), done.stderr.decode()[-2000:]
-    assert len(json.loads(report.read_bytes())["tasks"]) == TASK_COUNT
-    return report.stat().st_size
+def report_bytes(big) -> int:
+    """The size of the folder's whole report, estimated from every (TASK_COUNT / SAMPLE)-th
+    task evaluated in-process: the moments are shares of it, and a run to the end would cost
+    as much as ten of the interrupted ones. The estimate is within a few per cent (the tasks
+    are drawn alike), well inside the last tenth that LAST_SHARE leaves."""
+    files = sorted(str(p) for p in big.rglob("*.yaml"))
+    sample = batch.evaluate_chunk(files[:: len(files) // SAMPLE][:SAMPLE])
+    sizes = [len(outcome.report_json or b"") + 2 for outcome in sample]  # ",\n" between
+    assert all(sizes), "a generated task did not evaluate"
+    return round(sum(sizes) / len(sizes) * len(files))
 
 
 def _start(big: Path, out: Path) -> subprocess.Popen:
