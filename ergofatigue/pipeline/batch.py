@@ -214,8 +214,10 @@ def default_jobs() -> int:
 
 
 #: Files evaluated together: large enough to amortise numpy's per-call cost and the cost of
-#: sending results between processes, small enough to show progress.
-CHUNK = 128
+#: sending results between processes, small enough to show progress soon and to end soon
+#: after Ctrl-C (the chunks under way are finished first). Measured per task, one process:
+#: 6.86 M instructions with 128, 6.80 M with 64, 7.03 M with 32 (2026-12-18).
+CHUNK = 64
 
 
 def iter_outcomes(
