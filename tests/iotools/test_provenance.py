@@ -2,6 +2,8 @@
 
 The data modules are scanned for module-level constants (UPPER_CASE names holding numbers, or
 tuples, arrays and dicts of them); each numeric leaf is a key ``module.NAME[.dict key][index]``.
+A package counts as one module: the constants its modules assign are keyed by the name the
+package exports them under (``model.endurance.CE_A_S``, assigned in its ``parameters``).
 A leaf without a row, a row whose value differs from the code, and a row with no constant left
 in the code all fail. Names that hold conventions or numerical settings, not data, are listed
 in NOT_DATA with the reason.
@@ -12,6 +14,7 @@ from __future__ import annotations
 import ast
 import importlib
 import json
+import pkgutil
 import re
 from collections import Counter
 from pathlib import Path
@@ -77,11 +80,19 @@ def _assigned(module) -> set[str]:
     return names
 
 
+def _assigned_in_package(module) -> set[str]:
+    """:func:`_assigned` of a module, or of every module of a package (its ``__init__`` included)."""
+    names = _assigned(module)
+    for info in pkgutil.iter_modules(getattr(module, "__path__", [])):
+        names |= _assigned_in_package(importlib.import_module(f"{module.__name__}.{info.name}"))
+    return names
+
+
 def code_constants() -> dict[str, float]:
     found = {}
     for module_name in DATA_MODULES:
         module = importlib.import_module(f"ergofatigue.{module_name}")
-        for name in sorted(_assigned(module)):
+        for name in sorted(_assigned_in_package(module)):
             key = f"{module_name}.{name}"
             if NAME.match(name) and key not in NOT_DATA:
                 found.update(_leaves(key, getattr(module, name)))
