@@ -20,9 +20,10 @@ from pathlib import Path
 from ergofatigue import __version__
 from ergofatigue.errors import Problem, TaskFileError
 from ergofatigue.iotools.atomic import ENDING_SIGNALS
-from ergofatigue.pipeline.evaluate import evaluate_many
+from ergofatigue.pipeline.evaluate import evaluate_fields_many
 from ergofatigue.pipeline.members import task_population
 from ergofatigue.results.evaluation import TaskResult
+from ergofatigue.results.fast_json import fields_report_json
 from ergofatigue.results.report import ProblemRecord, Report, task_report_json
 from ergofatigue.taskfile import load_task, located
 
@@ -142,30 +143,42 @@ class Checked:
 class Outcome:
     """One file of a batch: :attr:`checked`, and the task's result (``None`` for a bad file).
 
-    The result is held as a :class:`TaskResult` or as its JSON (as a report lists it,
-    :func:`~ergofatigue.results.task_report_json`), and converted on demand. Between processes
+    The result is held as a :class:`TaskResult`, as its JSON (as a report lists it,
+    :func:`~ergofatigue.results.report.task_report_json`) or, fresh from the evaluation, as the
+    model's plain fields (:func:`~ergofatigue.pipeline.evaluate.evaluate_fields_many`), and
+    converted on demand: a JSON report dumps the fields without building the model
+    (:mod:`ergofatigue.results.fast_json`). Between processes
     it travels as that JSON: a task's result is some 60 pydantic objects, which pickle about
     3× slower than they dump to JSON, and a JSON report only needs the bytes.
     """
 
-    __slots__ = ("_json", "_result", "checked")
+    __slots__ = ("_fields", "_json", "_result", "checked")
 
     def __init__(
-        self, checked: Checked, result: TaskResult | None = None, report_json: bytes | None = None
+        self,
+        checked: Checked,
+        result: TaskResult | None = None,
+        report_json: bytes | None = None,
+        fields: dict | None = None,
     ):
-        self.checked, self._result, self._json = checked, result, report_json
+        self.checked, self._result, self._json, self._fields = checked, result, report_json, fields
 
     @classmethod
-    def of(cls, path: str, result: TaskResult | list[Problem]) -> Outcome:
-        if isinstance(result, list):
-            return cls(Checked(path, "", (), tuple(result)))
-        unmet = tuple(c.message for c in result.criteria if not c.met)
-        unevaluated = tuple(f"{u.action} ({u.torque_nm:.4g} N·m)" for u in result.unevaluated)
-        checked = Checked(path, result.name, unmet, (), result.criteria_policy, unevaluated)
-        return cls(checked, result=result)
+    def of(cls, path: str, found: dict | list[Problem]) -> Outcome:
+        """The outcome of a file: its problems, or its result's fields (not yet validated)."""
+        if isinstance(found, list):
+            return cls(Checked(path, "", (), tuple(found)))
+        unmet = tuple(c.message for c in found["criteria"] if not c.met)
+        unevaluated = tuple(
+            f"{u['action']} ({u['torque_nm']:.4g} N·m)" for u in found["unevaluated"]
+        )
+        checked = Checked(path, found["name"], unmet, (), found["criteria_policy"], unevaluated)
+        return cls(checked, fields=found)
 
     @property
     def result(self) -> TaskResult | None:
+        if self._result is None and self._fields is not None:
+            self._result = TaskResult.model_validate(self._fields)
         if self._result is None and self._json is not None:
             self._result = TaskResult.model_validate_json(self._json)
         return self._result
@@ -173,6 +186,8 @@ class Outcome:
     @property
     def report_json(self) -> bytes | None:
         """The result as a JSON report lists it (UTF-8); ``None`` for a bad file."""
+        if self._json is None and self._fields is not None:
+            self._json = fields_report_json(self._fields)  # the fast path: no model built
         if self._json is None and self._result is not None:
             self._json = task_report_json(self._result)
         return self._json
@@ -184,7 +199,7 @@ class Outcome:
 def evaluate_chunk(files: Sequence[str | Path]) -> list[Outcome]:
     """Load several files, then evaluate the valid ones together (one vectorised pass)."""
     paths = [str(path) for path in files]
-    outcomes: list[TaskResult | list[Problem]] = []
+    outcomes: list[dict | list[Problem]] = []
     loaded, slots = [], []
     for path in paths:
         try:
@@ -193,7 +208,7 @@ def evaluate_chunk(files: Sequence[str | Path]) -> list[Outcome]:
             outcomes.append([])
         except TaskFileError as error:
             outcomes.append(error.problems)
-    for slot, result in zip(slots, evaluate_many(loaded), strict=True):
+    for slot, result in zip(slots, evaluate_fields_many(loaded), strict=True):
         outcomes[slot] = located(result.problems) if isinstance(result, TaskFileError) else result
     return [Outcome.of(path, outcome) for path, outcome in zip(paths, outcomes, strict=True)]
 

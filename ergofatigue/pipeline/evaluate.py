@@ -47,7 +47,17 @@ def evaluate_many(items: Sequence[tuple[Task, str]]) -> list[TaskResult | TaskFi
 
     Returns, in order, each task's result or the :class:`TaskFileError` that prevents it.
     """
-    results: list[TaskResult | TaskFileError | None] = [None] * len(items)
+    return [
+        found if isinstance(found, TaskFileError) else TaskResult.model_validate(found)
+        for found in evaluate_fields_many(items)
+    ]
+
+
+def evaluate_fields_many(items: Sequence[tuple[Task, str]]) -> list[dict | TaskFileError]:
+    """:func:`evaluate_many`, each result as the plain fields of its :class:`TaskResult`, in
+    the model's field order and not yet validated: a batch writing JSON dumps them directly
+    (:mod:`ergofatigue.results.fast_json`)."""
+    results: list[dict | TaskFileError | None] = [None] * len(items)
     prepared: list[tuple] = []
     blocks: list[tuple[Task, LoadedPopulation]] = []
     # The static arm of every task with a posture, in one inverse-dynamics pass.
@@ -86,7 +96,7 @@ def evaluate_many(items: Sequence[tuple[Task, str]]) -> list[TaskResult | TaskFi
             else:
                 criteria_metrics.append(computed[block])
                 block += 1
-        results[index] = _task_result(
+        results[index] = _task_fields(
             task, path, pop, computed[first], criteria, policy, criteria_metrics
         )
     return results  # type: ignore[return-value]
@@ -125,7 +135,7 @@ def _endurance_notes(task: Task, pop: LoadedPopulation) -> list[str]:
     return endurance_model_notes(task, pop)
 
 
-def _task_result(
+def _task_fields(
     task: Task,
     path: str,
     pop: LoadedPopulation,
@@ -133,39 +143,38 @@ def _task_result(
     criteria: tuple[Criterion, ...],
     policy: Policy,
     criteria_metrics: list[dict],
-) -> TaskResult:
+) -> dict:
+    """The fields of the task's :class:`TaskResult`, in its order (one validation of the whole
+    tree is far cheaper than a model object per row; the JSON fast path needs the order)."""
     capability = None
     if population_wanted(task):
         capability = population.task_capability(task, path, pop.joints)
-    # One validation of the whole tree: far cheaper than a model object per row.
-    return TaskResult.model_validate(
-        {
-            "path": path,
-            "name": task.name,
-            "source": task.source,
-            "cycle": task.cycle,
-            "model": task.model,
-            "torque_source": _torque_source(task, pop),
-            "rows": _joint_rows(task, pop, metrics_nd),
-            "members": _member_rows(pop, metrics_nd),
-            "notes": [
-                *pop.notes,
-                *strength_set_notes(task),
-                *_endurance_notes(task, pop),
-                *evaluate_caveats(task),
-            ],
-            "schedule": schedule_fields(task, path, pop, metrics_nd),
-            "criteria": [
-                outcome
-                for criterion, cm in zip(criteria, criteria_metrics, strict=True)
-                for outcome in criterion_outcomes(criterion, task, pop.joints, cm, capability)
-            ],
-            "criteria_policy": policy,
-            "unevaluated": [{"action": a, "torque_nm": t} for a, t in pop.unevaluated],
-            "capability": capability,
-            "motion": pop.motion,
-        }
-    )
+    return {
+        "path": path,
+        "name": task.name,
+        "source": task.source,
+        "cycle": task.cycle,
+        "model": task.model,
+        "torque_source": _torque_source(task, pop),
+        "rows": _joint_rows(task, pop, metrics_nd),
+        "members": _member_rows(pop, metrics_nd),
+        "schedule": schedule_fields(task, path, pop, metrics_nd),
+        "criteria": [
+            outcome
+            for criterion, cm in zip(criteria, criteria_metrics, strict=True)
+            for outcome in criterion_outcomes(criterion, task, pop.joints, cm, capability)
+        ],
+        "criteria_policy": policy,
+        "unevaluated": [{"action": a, "torque_nm": t} for a, t in pop.unevaluated],
+        "notes": [
+            *pop.notes,
+            *strength_set_notes(task),
+            *_endurance_notes(task, pop),
+            *evaluate_caveats(task),
+        ],
+        "capability": capability,
+        "motion": pop.motion,
+    }
 
 
 def _torque_source(task: Task, pop: LoadedPopulation) -> str:

@@ -25,7 +25,8 @@ from ergofatigue.taskfile import Task
 
 
 def schedule_fields(task: Task, path: str, pop: LoadedPopulation, metrics_nd: dict) -> dict:
-    """The fields of :class:`ScheduleResult` for the task's cycle (validated by the caller)."""
+    """The fields of :class:`ScheduleResult` for the task's cycle, in its order (validated by
+    the caller)."""
     m = metrics_nd
     c = task.cycle
     shifts = (
@@ -42,8 +43,8 @@ def schedule_fields(task: Task, path: str, pop: LoadedPopulation, metrics_nd: di
         "required_cycles": c.required_cycles,
         "model": task.model,
         "rows": _joint_rows(pop, m, shifts),
-        "notes": schedule_caveats(task),
         "members": _member_rows(pop, m, shifts),
+        "notes": schedule_caveats(task),
     }
 
 
@@ -78,10 +79,14 @@ def _member_rows(pop: LoadedPopulation, m: dict, shifts: np.ndarray) -> list[dic
     relative_margin = (m["steady_end_nm"] - load) / pop.strength_nm
     limiting = np.lexsort((relative_margin, m["failure_time_s"]), axis=1)[:, 0]
     members = np.arange(len(pop.z))
+    named = member_columns(pop, limiting)
     return rows_of(
-        {
-            **member_columns(pop, limiting),
+        {  # in ScheduleMember's order (the batch dumps these rows as they are)
+            "percentile": named["percentile"],
+            "z": named["z"],
             "sustainable": (m["steady_end_nm"] >= load).all(axis=1).tolist(),
+            "limiting_joint": named["limiting_joint"],
+            "limiting_action": named["limiting_action"],
             "failure_cycle": bounded_counts(m["failure_cycle"][members, limiting]),
             "failure_time_s": bounded_values(m["failure_time_s"][members, limiting]),
             "cycles_per_hour": bounded_values(m["cycles_per_hour"].min(axis=1)),

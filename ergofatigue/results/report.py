@@ -18,7 +18,7 @@ from ergofatigue.results.evaluation import TaskResult
 
 #: Indentation of the report's JSON, and the depth of an item of its lists (tasks, errors).
 INDENT = 2
-_ITEM_INDENT = b" " * (2 * INDENT)
+ITEM_INDENT = b" " * (2 * INDENT)
 TOOL = "ergofatigue"
 
 
@@ -44,8 +44,8 @@ def _as_list_item(item: ResultModel) -> bytes:
     """``item``'s JSON (indent=2, UTF-8) as an entry of one of the report's lists: every line
     indented by two levels. JSON strings hold no raw line break, so each line of the dump is
     one line of the document."""
-    return _ITEM_INDENT + item.model_dump_json(indent=INDENT).encode().replace(
-        b"\n", b"\n" + _ITEM_INDENT
+    return ITEM_INDENT + item.model_dump_json(indent=INDENT).encode().replace(
+        b"\n", b"\n" + ITEM_INDENT
     )
 
 

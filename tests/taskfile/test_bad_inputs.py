@@ -300,7 +300,7 @@ def _boom(*args, **kwargs):
 
 
 def test_an_internal_error_is_one_line_and_exit_code_3(capsys, monkeypatch):
-    monkeypatch.setattr(batch, "evaluate_many", _boom)  # what `evaluate` calls, via the batch
+    monkeypatch.setattr(batch, "evaluate_fields_many", _boom)  # what `evaluate` calls, via the batch
     monkeypatch.setattr(evaluation, "evaluate", _boom)
     code = cli.main(["evaluate", str(VALID / "load-beyond-strength.yaml")])
     err = capsys.readouterr().err
@@ -319,7 +319,7 @@ def test_an_internal_error_in_schedule_is_exit_code_3(capsys, monkeypatch):
 
 
 def test_debug_shows_the_traceback(capsys, monkeypatch):
-    monkeypatch.setattr(batch, "evaluate_many", _boom)
+    monkeypatch.setattr(batch, "evaluate_fields_many", _boom)
     with pytest.raises(RuntimeError, match="boom"):
         cli.main(["--debug", "evaluate", str(VALID / "load-beyond-strength.yaml")])
 
@@ -329,7 +329,7 @@ def test_debug_traceback_through_the_console_script(tmp_path):
     (tmp_path / "sitecustomize.py").write_text(
         "import ergofatigue.pipeline.batch\n"
         "def _boom(*a, **k):\n    raise RuntimeError('boom')\n"
-        "ergofatigue.pipeline.batch.evaluate_many = _boom\n"
+        "ergofatigue.pipeline.batch.evaluate_fields_many = _boom\n"
     )
     env = {"PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}
     task = str(VALID / "load-beyond-strength.yaml")

@@ -1,0 +1,31 @@
+"""The batch's fast path to a task's JSON: its plain fields dumped by ``pydantic_core.to_json``,
+without building the :class:`~ergofatigue.results.evaluation.TaskResult` first.
+
+Measured need: validating a task's result tree (some 60 rows and members) and dumping the model
+took 0.81 ms of a task's time in `evaluate_many` plus the dump, against 0.63 ms for the fields
+dumped as they are (300 generated tasks, one process, 2026-12-18): 13 % of a batch's time per
+task, on a batch short of its target of 1 000 tasks/s (docs/performance.md).
+
+The bytes are those of :func:`~ergofatigue.results.report.task_report_json` of the validated
+model, because the fields come in the model's order with the types it holds (the pipeline
+builds them so: :func:`ergofatigue.pipeline.evaluate.evaluate_fields_many`), and nested models
+(the task's cycle, criteria, capability, recording) dump through their own serializers.
+``tests/results/test_fast_json.py`` checks that on every shipped task and on generated ones;
+anything else (tables, a result read back) validates the fields as before.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pydantic_core
+
+from ergofatigue.results.report import INDENT, ITEM_INDENT
+
+
+def fields_report_json(fields: dict[str, Any]) -> bytes:
+    """``fields`` (a :class:`TaskResult`'s, in its order) as a report's JSON lists the task:
+    what :func:`~ergofatigue.results.report.task_report_json` gives for the validated model."""
+    # inf/nan as null, as the models' serializer writes them (results hold None already).
+    text = pydantic_core.to_json(fields, indent=INDENT, inf_nan_mode="null")
+    return ITEM_INDENT + text.replace(b"\n", b"\n" + ITEM_INDENT)

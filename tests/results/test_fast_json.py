@@ -1,0 +1,78 @@
+"""The batch's JSON fast path (ergofatigue.results.fast_json) writes the bytes the validated
+models write: on every shipped task (recordings, capability, other endurance models included)
+and on generated ones (the batch bench's varied postures, loads, strengths and schedules)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from bench.bench_batch import generate
+from ergofatigue.errors import TaskFileError
+from ergofatigue.pipeline.evaluate import evaluate_fields_many
+from ergofatigue.results.evaluation import TaskResult
+from ergofatigue.results.fast_json import fields_report_json
+from ergofatigue.results.report import task_report_json
+from ergofatigue.taskfile import load_task
+from tests.conftest import TASKS
+
+
+def _loaded(paths: list[Path]) -> list:
+    loaded = []
+    for path in paths:
+        try:
+            loaded.append((load_task(path), str(path)))
+        except TaskFileError:
+            pass  # tasks/ also holds files that show an error on purpose
+    return loaded
+
+
+def _assert_same_bytes(loaded: list) -> int:
+    compared = 0
+    for fields in evaluate_fields_many(loaded):
+        if isinstance(fields, TaskFileError):
+            continue
+        model = TaskResult.model_validate(fields)
+        assert fields_report_json(fields) == task_report_json(model), fields["path"]
+        compared += 1
+    return compared
+
+
+def test_every_shipped_task_dumps_the_same_bytes():
+    loaded = _loaded(sorted(TASKS.rglob("*.yaml")))
+    assert _assert_same_bytes(loaded) >= 10
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_generated_tasks_dump_the_same_bytes(tmp_path, seed):
+    generate(tmp_path, 200, seed=seed)
+    loaded = _loaded(sorted(tmp_path.rglob("*.yaml")))
+    assert _assert_same_bytes(loaded) == 200
+
+
+def test_the_fields_come_in_the_models_order():
+    """Order is what the fast path cannot get from the model: every dict of the tree is
+    checked against its model's fields (the bytes above would also differ)."""
+    loaded = _loaded(sorted(TASKS.rglob("*.yaml")))
+    models = {
+        (): TaskResult,
+        ("rows",): TaskResult.model_fields["rows"].annotation.__args__[0],
+        ("members",): TaskResult.model_fields["members"].annotation.__args__[0],
+    }
+    schedule = TaskResult.model_fields["schedule"].annotation
+    models[("schedule",)] = schedule
+    models[("schedule", "rows")] = schedule.model_fields["rows"].annotation.__args__[0]
+    models[("schedule", "members")] = schedule.model_fields["members"].annotation.__args__[0]
+    seen = set()
+    for fields in evaluate_fields_many(loaded):
+        if isinstance(fields, TaskFileError):
+            continue
+        for where, model in models.items():
+            node = fields
+            for key in where:
+                node = node[key]
+            for item in node if isinstance(node, list) else [node]:
+                assert list(item) == list(model.model_fields), (fields["path"], where)
+                seen.add(where)
+    assert seen == set(models)
