@@ -17,13 +17,14 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from ergofatigue.model import schedule
 from ergofatigue.model.fatigue import endurance_time_s
+from tests.batched import cases, examples, rows_of
 
 MODES = ("switch", "combined")
 # Table 1 of the paper: k = 1 min^-1, R = 2.4 min^-1, here per second.
@@ -322,7 +323,7 @@ def test_max_work_makes_the_orbit_through_the_load_periodic(work, rest, load, st
 
 
 # ------------------------------------------------------------------------------------------
-# Closed forms against brute force, random cases (hypothesis)
+# Closed forms against brute force, random cases (hypothesis, CASES per example: tests/batched.py)
 # ------------------------------------------------------------------------------------------
 modes = st.sampled_from(MODES)
 strengths = st.floats(10.0, 300.0)
@@ -331,171 +332,193 @@ works = st.floats(1.0, 1800.0)
 rests = st.floats(0.0, 1800.0)
 
 
-@settings(max_examples=200, deadline=None)
-@given(works, rests, load_fractions, strengths, modes)
-def test_random_steady_state_and_trace_against_brute_force(work, rest, fraction, strength, mode):
-    load = fraction * strength
-    start, end = schedule.steady_state_nm(work, rest, load, strength, mode=mode)
-    atol = BRUTE_ATOL_PER_MVC * strength
-    b_starts, b_ends = brute_force(work, rest, load, strength, 1, mode, start=float(start))
-    np.testing.assert_allclose([b_ends[0]], end, rtol=0, atol=atol)
-    rest_end = strength + (b_ends[0] - strength) * math.exp(-R_S * rest)
-    assert rest_end == pytest.approx(float(start), rel=0, abs=atol)
-    starts, ends = schedule.capacity_trace(work, rest, load, strength, 30, mode=mode)
-    b_starts, b_ends = brute_force(work, rest, load, strength, 30, mode)
-    np.testing.assert_allclose(starts, b_starts, rtol=0, atol=atol)
-    np.testing.assert_allclose(ends, b_ends, rtol=0, atol=atol)
+@settings(max_examples=examples(200), deadline=None)
+@given(cases(works, rests, load_fractions, strengths), modes)
+def test_random_steady_state_and_trace_against_brute_force(drawn, mode):
+    for work, rest, fraction, strength in zip(*drawn, strict=True):
+        load = fraction * strength
+        start, end = schedule.steady_state_nm(work, rest, load, strength, mode=mode)
+        atol = BRUTE_ATOL_PER_MVC * strength
+        b_starts, b_ends = brute_force(work, rest, load, strength, 1, mode, start=float(start))
+        np.testing.assert_allclose([b_ends[0]], end, rtol=0, atol=atol)
+        rest_end = strength + (b_ends[0] - strength) * math.exp(-R_S * rest)
+        assert rest_end == pytest.approx(float(start), rel=0, abs=atol)
+        starts, ends = schedule.capacity_trace(work, rest, load, strength, 30, mode=mode)
+        b_starts, b_ends = brute_force(work, rest, load, strength, 30, mode)
+        np.testing.assert_allclose(starts, b_starts, rtol=0, atol=atol)
+        np.testing.assert_allclose(ends, b_ends, rtol=0, atol=atol)
 
 
-@settings(max_examples=200, deadline=None)
-@given(st.floats(1.0, 300.0), st.floats(0.0, 300.0), st.floats(0.3, 1.2), strengths, modes)
-def test_random_first_failure_against_brute_force(work, rest, fraction, strength, mode):
-    load = fraction * strength
-    cycle, time_s = schedule.first_failure(work, rest, load, strength, mode=mode)
-    assume(np.isinf(cycle) or cycle <= 3000)
-    b_cycle, b_time, b_ends = brute_first_failure(work, rest, load, strength, mode, 3000)
-    # Where brute force puts an end capacity within rounding of the load, the two exact
-    # computations may legitimately disagree: skip those ties.
-    assume(np.all(np.abs(b_ends[-2:] - load) > 1e-10 * strength))
-    assert cycle == b_cycle
-    if math.isfinite(b_cycle):
-        assert time_s == pytest.approx(b_time, rel=1e-12, abs=1e-12)
+@settings(max_examples=examples(200), deadline=None)
+@given(cases(st.floats(1.0, 300.0), st.floats(0.0, 300.0), st.floats(0.3, 1.2), strengths), modes)
+def test_random_first_failure_against_brute_force(drawn, mode):
+    for work, rest, fraction, strength in zip(*drawn, strict=True):
+        load = fraction * strength
+        cycle, time_s = schedule.first_failure(work, rest, load, strength, mode=mode)
+        if not (np.isinf(cycle) or cycle <= 3000):
+            continue  # beyond the brute force's reach
+        b_cycle, b_time, b_ends = brute_first_failure(work, rest, load, strength, mode, 3000)
+        # Where brute force puts an end capacity within rounding of the load, the two exact
+        # computations may legitimately disagree: skip those ties.
+        if not np.all(np.abs(b_ends[-2:] - load) > 1e-10 * strength):
+            continue
+        assert cycle == b_cycle
+        if math.isfinite(b_cycle):
+            assert time_s == pytest.approx(b_time, rel=1e-12, abs=1e-12)
 
 
 @st.composite
-def bouts_shorter_than_endurance(draw):
-    """(work, load, strength, mode) with 0 < work < endurance: a finite, positive min rest."""
-    mode = draw(modes)
+def bouts_shorter_than_endurance(draw, mode):
+    """(work, load, strength) with 0 < work < endurance: a finite, positive min rest."""
     strength = draw(strengths)
     # Combined mode only fails above its equilibrium, L > 0.7596·MVC for k = 1, R = 2.4.
     fraction = draw(st.floats(0.05, 0.99) if mode == "switch" else st.floats(0.77, 0.99))
     load = fraction * strength
     work = draw(st.floats(0.01, 0.99)) * float(endurance_time_s(load, strength, mode=mode))
-    return work, load, strength, mode
+    return work, load, strength
 
 
-@settings(max_examples=200, deadline=None)
-@given(bouts_shorter_than_endurance())
-def test_random_min_rest_orbit_against_brute_force(case):
-    work, load, strength, mode = case
-    min_rest = float(schedule.min_rest_s(work, load, strength, mode=mode))
-    assert 0.0 < min_rest < math.inf
-    rest_end = strength + (load - strength) * math.exp(-R_S * min_rest)
-    _, ends = brute_force(work, min_rest, load, strength, 1, mode, start=rest_end)
-    # Exact up to rounding, amplified near the rested state by 1/(1 - a): 1e-11 relative.
-    assert ends[0] == pytest.approx(load, rel=1e-11)
+def bouts_and_mode(mode):
+    return st.tuples(rows_of(bouts_shorter_than_endurance(mode)), st.just(mode))
 
 
-@settings(max_examples=200, deadline=None)
-@given(rests, load_fractions, strengths, modes)
-def test_random_max_work_orbit_against_brute_force(rest, fraction, strength, mode):
-    load = fraction * strength
-    max_work = float(schedule.max_work_s(rest, load, strength, mode=mode))
-    assume(0.0 < max_work < math.inf)
-    rest_end = strength + (load - strength) * math.exp(-R_S * rest)
-    _, ends = brute_force(max_work, rest, load, strength, 1, mode, start=rest_end)
-    assert ends[0] == pytest.approx(load, rel=1e-11)
+@settings(max_examples=examples(200), deadline=None)
+@given(modes.flatmap(bouts_and_mode))
+def test_random_min_rest_orbit_against_brute_force(drawn_and_mode):
+    (work, load, strength), mode = drawn_and_mode
+    min_rest = schedule.min_rest_s(work, load, strength, mode=mode)
+    assert np.all((0.0 < min_rest) & (min_rest < math.inf))
+    rest_end = strength + (load - strength) * np.exp(-R_S * min_rest)
+    for case in zip(work, min_rest, load, strength, rest_end, strict=True):
+        work_s, rest_s, load_nm, strength_nm, start = map(float, case)
+        _, ends = brute_force(work_s, rest_s, load_nm, strength_nm, 1, mode, start=start)
+        # Exact up to rounding, amplified near the rested state by 1/(1 - a): 1e-11 relative.
+        assert ends[0] == pytest.approx(load_nm, rel=1e-11)
+
+
+@settings(max_examples=examples(200), deadline=None)
+@given(cases(rests, load_fractions, strengths), modes)
+def test_random_max_work_orbit_against_brute_force(drawn, mode):
+    for rest, fraction, strength in zip(*drawn, strict=True):
+        load = fraction * strength
+        max_work = float(schedule.max_work_s(rest, load, strength, mode=mode))
+        if not 0.0 < max_work < math.inf:
+            continue  # no orbit through the load
+        rest_end = strength + (load - strength) * math.exp(-R_S * rest)
+        _, ends = brute_force(max_work, rest, load, strength, 1, mode, start=rest_end)
+        assert ends[0] == pytest.approx(load, rel=1e-11)
 
 
 # ------------------------------------------------------------------------------------------
-# Physical invariants (hypothesis)
+# Physical invariants (hypothesis, CASES per example in one vectorised call: tests/batched.py)
 # ------------------------------------------------------------------------------------------
 # Rounding of the closed forms: monotonicity may be violated by a few ulps of MVC, never more.
 ULPS_ATOL_PER_MVC = 1e-13
 
 
-@settings(max_examples=300, deadline=None)
-@given(works, rests, rests, load_fractions, strengths, modes)
-def test_longer_rest_never_hurts(work, rest1, rest2, fraction, strength, mode):
-    short, long = sorted((rest1, rest2))
+@settings(max_examples=examples(300), deadline=None)
+@given(cases(works, rests, rests, load_fractions, strengths), modes)
+def test_longer_rest_never_hurts(drawn, mode):
+    work, rest1, rest2, fraction, strength = drawn
+    short_long = np.stack([np.minimum(rest1, rest2), np.maximum(rest1, rest2)])
     load = fraction * strength
-    starts, ends = schedule.steady_state_nm(
-        work, np.array([short, long]), load, strength, mode=mode
-    )
+    starts, ends = schedule.steady_state_nm(work, short_long, load, strength, mode=mode)
     atol = ULPS_ATOL_PER_MVC * strength
-    assert ends[1] >= ends[0] - atol and starts[1] >= starts[0] - atol
-    cycles, _ = schedule.first_failure(work, np.array([short, long]), load, strength, mode=mode)
-    assert cycles[1] >= cycles[0]
+    assert np.all(ends[1] >= ends[0] - atol) and np.all(starts[1] >= starts[0] - atol)
+    cycles, _ = schedule.first_failure(work, short_long, load, strength, mode=mode)
+    assert np.all(cycles[1] >= cycles[0])
 
 
-@settings(max_examples=300, deadline=None)
-@given(works, rests, load_fractions, load_fractions, strengths, modes)
-def test_heavier_load_never_helps(work, rest, fraction1, fraction2, strength, mode):
-    light, heavy = sorted((fraction1, fraction2))
-    loads = np.array([light, heavy]) * strength
+@settings(max_examples=examples(300), deadline=None)
+@given(cases(works, rests, load_fractions, load_fractions, strengths), modes)
+def test_heavier_load_never_helps(drawn, mode):
+    work, rest, fraction1, fraction2, strength = drawn
+    loads = np.stack([np.minimum(fraction1, fraction2), np.maximum(fraction1, fraction2)])
+    loads = loads * strength  # light, heavy
     atol = ULPS_ATOL_PER_MVC * strength
     starts, ends = schedule.steady_state_nm(work, rest, loads, strength, mode=mode)
-    assert ends[1] <= ends[0] + atol and starts[1] <= starts[0] + atol
+    assert np.all(ends[1] <= ends[0] + atol) and np.all(starts[1] <= starts[0] + atol)
     margins = schedule.margin_nm(work, rest, loads, strength, mode=mode)
-    assert margins[1] <= margins[0] + atol
+    assert np.all(margins[1] <= margins[0] + atol)
     cycles, times = schedule.first_failure(work, rest, loads, strength, mode=mode)
-    assert cycles[1] <= cycles[0] and times[1] <= times[0]
-    assert schedule.min_rest_s(work, loads[1], strength, mode=mode) >= schedule.min_rest_s(
-        work, loads[0], strength, mode=mode
-    )
-    assert schedule.max_work_s(rest, loads[1], strength, mode=mode) <= schedule.max_work_s(
-        rest, loads[0], strength, mode=mode
-    )
+    assert np.all(cycles[1] <= cycles[0]) and np.all(times[1] <= times[0])
+    min_rest = schedule.min_rest_s(work, loads, strength, mode=mode)
+    assert np.all(min_rest[1] >= min_rest[0])
+    max_work = schedule.max_work_s(rest, loads, strength, mode=mode)
+    assert np.all(max_work[1] <= max_work[0])
 
 
-@settings(max_examples=1000, deadline=None)
-@given(st.floats(0.1, 3600.0), st.floats(1e-4, 1.5), strengths, modes)
-def test_min_rest_is_the_sustainability_boundary(work, fraction, strength, mode):
+@settings(max_examples=examples(1000), deadline=None)
+@given(cases(st.floats(0.1, 3600.0), st.floats(1e-4, 1.5), strengths), modes)
+def test_min_rest_is_the_sustainability_boundary(drawn, mode):
+    work, fraction, strength = drawn
     load = fraction * strength
-    min_rest = float(schedule.min_rest_s(work, load, strength, mode=mode))
-    if min_rest == math.inf:
-        # Impossible: the first bout ends below the load however long the rest.
-        assert not schedule.is_sustainable(work, 1e9, load, strength, mode=mode)
-    elif min_rest == 0.0:
-        assert schedule.is_sustainable(work, 0.0, load, strength, mode=mode)
-    else:
-        assert schedule.is_sustainable(work, min_rest * (1 + 1e-9), load, strength, mode=mode)
-        assert not schedule.is_sustainable(work, min_rest * (1 - 1e-6), load, strength, mode=mode)
+    min_rest = schedule.min_rest_s(work, load, strength, mode=mode)
+
+    def sustainable(which, rest):
+        return schedule.is_sustainable(work[which], rest, load[which], strength[which], mode=mode)
+
+    never, always = min_rest == math.inf, min_rest == 0.0
+    # Impossible: the first bout ends below the load however long the rest.
+    assert not np.any(sustainable(never, 1e9))
+    assert np.all(sustainable(always, 0.0))
+    between = ~never & ~always
+    assert np.all(sustainable(between, min_rest[between] * (1 + 1e-9)))
+    assert not np.any(sustainable(between, min_rest[between] * (1 - 1e-6)))
 
 
-@settings(max_examples=1000, deadline=None)
-@given(st.floats(0.1, 3600.0), st.floats(1e-4, 1.5), strengths, modes)
-def test_max_work_is_the_sustainability_boundary(rest, fraction, strength, mode):
+@settings(max_examples=examples(1000), deadline=None)
+@given(cases(st.floats(0.1, 3600.0), st.floats(1e-4, 1.5), strengths), modes)
+def test_max_work_is_the_sustainability_boundary(drawn, mode):
+    rest, fraction, strength = drawn
     load = fraction * strength
-    max_work = float(schedule.max_work_s(rest, load, strength, mode=mode))
-    if max_work == math.inf:
-        assert schedule.is_sustainable(1e7, rest, load, strength, mode=mode)
-    elif max_work == 0.0:
-        assert not schedule.is_sustainable(1e-6, rest, load, strength, mode=mode)
-    else:
-        assert schedule.is_sustainable(max_work * (1 - 1e-9), rest, load, strength, mode=mode)
-        assert not schedule.is_sustainable(max_work * (1 + 1e-6), rest, load, strength, mode=mode)
+    max_work = schedule.max_work_s(rest, load, strength, mode=mode)
+
+    def sustainable(which, work):
+        return schedule.is_sustainable(work, rest[which], load[which], strength[which], mode=mode)
+
+    unlimited, none = max_work == math.inf, max_work == 0.0
+    assert np.all(sustainable(unlimited, 1e7))
+    assert not np.any(sustainable(none, 1e-6))
+    between = ~unlimited & ~none
+    assert np.all(sustainable(between, max_work[between] * (1 - 1e-9)))
+    assert not np.any(sustainable(between, max_work[between] * (1 + 1e-6)))
 
 
-@settings(max_examples=300, deadline=None)
-@given(st.floats(0.1, 600.0), st.floats(0.0, 3600.0), st.floats(0.0, 1.5), strengths, modes)
-def test_capacities_stay_in_bounds(work, rest, fraction, strength, mode):
+@settings(max_examples=examples(300), deadline=None)
+@given(cases(st.floats(0.1, 600.0), st.floats(0.0, 3600.0), st.floats(0.0, 1.5), strengths), modes)
+def test_capacities_stay_in_bounds(drawn, mode):
+    work, rest, fraction, strength = drawn
     load = fraction * strength
     starts, ends = schedule.capacity_trace(work, rest, load, strength, 30, mode=mode)
     # Capacity stays in (0, MVC]; it falls during each bout; bout ends fall from cycle to cycle
     # towards the steady state, which bounds them from below.
-    assert np.all(ends > 0) and np.all(starts <= strength)
+    assert np.all(ends > 0) and np.all(starts <= strength[:, None])
     assert np.all(ends <= starts)
     assert np.all(np.diff(ends) <= 0) and np.all(np.diff(starts) <= 0)
     start, end = schedule.steady_state_nm(work, rest, load, strength, mode=mode)
-    assert np.all(ends >= end) and np.all(starts >= start)
-    if rest >= 1e-6:  # a rest of ~1e-300 s underflows to no rest, where switch mode has F* = 0
-        assert 0 < end <= start <= strength
+    assert np.all(ends >= end[:, None]) and np.all(starts >= start[:, None])
+    # A rest of ~1e-300 s underflows to no rest, where switch mode has F* = 0.
+    rested = rest >= 1e-6
+    assert np.all(0 < end[rested])
+    assert np.all(end[rested] <= start[rested]) and np.all(start[rested] <= strength[rested])
 
 
-@settings(max_examples=300, deadline=None)
-@given(works, rests, load_fractions, strengths, modes)
-def test_failure_consistent_with_sustainability(work, rest, fraction, strength, mode):
+@settings(max_examples=examples(300), deadline=None)
+@given(cases(works, rests, load_fractions, strengths), modes)
+def test_failure_consistent_with_sustainability(drawn, mode):
+    work, rest, fraction, strength = drawn
     load = fraction * strength
     cycle, time_s = schedule.first_failure(work, rest, load, strength, mode=mode)
     sustainable = schedule.is_sustainable(work, rest, load, strength, mode=mode)
-    assert np.isinf(cycle) == np.isinf(time_s)
+    np.testing.assert_array_equal(np.isinf(cycle), np.isinf(time_s))
     # Failure cycles beyond 1e308 (loads near 1e-300·MVC) are inf too, by documentation.
-    assert np.isinf(cycle) == sustainable or fraction < 1e-250
-    if not np.isinf(cycle):
-        bout_start = (cycle - 1) * (work + rest)
-        assert bout_start <= time_s <= bout_start + work
-        assert cycle >= 1 and cycle == np.floor(cycle)
+    assert np.all((np.isinf(cycle) == sustainable) | (fraction < 1e-250))
+    fails = ~np.isinf(cycle)
+    cycle, time_s = cycle[fails], time_s[fails]
+    bout_start = (cycle - 1) * (work[fails] + rest[fails])
+    assert np.all(bout_start <= time_s) and np.all(time_s <= bout_start + work[fails])
+    assert np.all(cycle >= 1) and np.all(cycle == np.floor(cycle))
 
 
 # ------------------------------------------------------------------------------------------
