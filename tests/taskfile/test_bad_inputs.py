@@ -139,18 +139,21 @@ def test_the_size_limit_is_exactly_max_file_bytes(tmp_path):
 
 def test_deep_nesting_is_refused_not_a_crash(tmp_path):
     """200 000 nested lists: libyaml's C composer used to overflow the stack (a segfault,
-    exit -11, no message). Run as a subprocess so that a regression cannot kill pytest."""
+    exit -11, no message). Run as a subprocess so that a regression cannot kill pytest; both
+    files in one run (each is read on its own: one line each, in order)."""
+    names = []
     for name, text in [
         ("flow.yaml", "name: " + "[" * 200_000 + "]" * 200_000 + "\n"),
         ("block.yaml", "- " * 200_000 + "x\n"),
     ]:
-        path = tmp_path / name
-        path.write_text(text)
-        out = run_cli("validate", name, cwd=tmp_path)
-        assert out.returncode == 2, out
-        assert out.stderr.decode().splitlines()[0] == (
-            f"{name}:1: the document is nested more than 50 levels deep"
-        )
+        (tmp_path / name).write_text(text)
+        names.append(name)
+    out = run_cli("validate", *names, cwd=tmp_path)
+    assert out.returncode == 2, out
+    assert out.stderr.decode().splitlines() == [
+        *(f"{name}:1: the document is nested more than 50 levels deep" for name in names),
+        "0 of 2 task files valid",
+    ]
 
 
 @pytest.mark.parametrize("name", ["alias-bomb-billion-laughs.yaml", "alias-bomb-merge-keys.yaml"])
@@ -203,11 +206,14 @@ def test_the_constructing_tags_would_really_create_files(tmp_path, monkeypatch):
     assert (tmp_path / "created-by-yaml-os-system").exists()
 
 
-def test_tags_that_construct_objects_are_refused_and_nothing_runs(tmp_path):
+def test_tags_that_construct_objects_are_refused_and_nothing_runs(tmp_path, cli):
+    """In this process (the console script reads these files in
+    test_the_whole_corpus_through_the_console_script): a payload that ran would create its file
+    here all the same."""
     for name in CONSTRUCTING:
         (tmp_path / name).write_bytes((CORPUS / name).read_bytes())
     for command in ("validate", "evaluate"):
-        out = run_cli(command, *CONSTRUCTING, cwd=tmp_path)
+        out = cli(command, *CONSTRUCTING, cwd=tmp_path)
         assert out.returncode == 2
         lines = out.stderr.decode().splitlines()
         assert lines[: len(CONSTRUCTING)] == [EXPECTED[name][0] for name in CONSTRUCTING]
@@ -273,14 +279,16 @@ def test_extreme_valid_files_evaluate_without_warnings_nan_or_overflow(name, cap
             assert out.err == "" and "NaN" not in out.out and "Infinity" not in out.out
 
 
-def test_extreme_valid_files_through_the_console_script():
-    """The installed script itself: nothing on stderr (a runtime warning would show there)."""
+def test_extreme_valid_files_through_the_console_script(cli):
+    """The installed script itself: nothing on stderr (a runtime warning would show there).
+    The two schedules of the widest grids run in this process (pytest turns a warning into an
+    error there): one launch of the script is the smoke test."""
     out = run_cli("evaluate", *sorted(str(p) for p in VALID.glob("*.yaml")), "--format", "csv")
     assert out.returncode == 1  # some fail their criteria (or the built-in policy), as above
     lines = out.stderr.decode().splitlines()
     assert lines and all(": criterion not met: " in line for line in lines), lines
     for name in ("arm-extremes.yaml", "load-near-strength.yaml"):
-        out = run_cli(
+        out = cli(
             "schedule",
             "--task",
             VALID / name,
