@@ -149,10 +149,15 @@ def test_read_only_folder(tmp_path):
         folder.chmod(0o755)
 
 
-def test_the_console_script_reports_a_bad_target_in_one_line(tmp_path):
+def test_the_console_script_reports_a_bad_target_in_one_line(tmp_path, cli):
+    """The missing folder through the installed script; the path under a regular file (the
+    same handler) in this process."""
     (tmp_path / "some_file").write_text("x")
-    for target in (tmp_path / "nope" / "r.csv", tmp_path / "some_file" / "r.csv"):
-        out = run_cli("evaluate", DRILL, "--format", "csv", "--output", target)
+    for target, run in (
+        (tmp_path / "nope" / "r.csv", run_cli),
+        (tmp_path / "some_file" / "r.csv", cli),
+    ):
+        out = run("evaluate", DRILL, "--format", "csv", "--output", target)
         assert out.returncode == 2
         lines = out.stderr.decode().splitlines()
         assert len(lines) == 1 and lines[0].startswith(f"ergofatigue: error: {target}: ")
