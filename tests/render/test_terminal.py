@@ -58,22 +58,51 @@ def _table_at(width: int, argv: list[str], monkeypatch) -> str:
     return _tables_at([width], argv, monkeypatch)[0]
 
 
-@pytest.mark.parametrize("name", sorted(TABLE_CASES))
-def test_no_table_cuts_a_number_or_a_name(name, monkeypatch):
-    for width, text in zip(WIDTHS, _tables_at(WIDTHS, TABLE_CASES[name], monkeypatch), strict=True):
+@pytest.fixture(scope="module")
+def tables_of():
+    """A command's tables at :data:`WIDTHS`, each command run once per test process: the
+    whole library's table (evaluate-all) takes about a second to lay out at two widths, and two
+    tests read it."""
+    printed: dict[tuple[str, ...], list[str]] = {}
+
+    def tables(argv: list[str]) -> list[str]:
+        if tuple(argv) not in printed:
+            with pytest.MonkeyPatch.context() as monkeypatch:
+                printed[tuple(argv)] = _tables_at(WIDTHS, argv, monkeypatch)
+        return printed[tuple(argv)]
+
+    return tables
+
+
+#: The tests that read the whole library's table run in one test process (pytest-xdist).
+SHARED = pytest.mark.xdist_group("evaluate-all-tables")
+
+
+@pytest.mark.parametrize(
+    "name",
+    [
+        pytest.param(name, marks=SHARED)
+        if name in ("evaluate-all--table", "models--table")
+        else name
+        for name in sorted(TABLE_CASES)
+    ],
+)
+def test_no_table_cuts_a_number_or_a_name(name, tables_of):
+    for width, text in zip(WIDTHS, tables_of(TABLE_CASES[name]), strict=True):
         assert "…" not in text, width
         assert max(len(line) for line in text.splitlines()) <= width
         assert "True" not in text and "False" not in text  # yes / no
 
 
-def test_names_a_user_types_stay_whole(monkeypatch):
+@SHARED
+def test_names_a_user_types_stay_whole(tables_of):
     """Model names (`compare --model NAME`) and file names stay on one line each."""
     models = json.loads(run_main(["models", "--format", "json"])[0])["models"]
-    for text in _tables_at(WIDTHS, ["models"], monkeypatch):
+    for text in tables_of(TABLE_CASES["models--table"]):
         for model in models:
             assert re.search(rf"(^|\s){re.escape(model['name'])}(\s|$)", text, re.M), model["name"]
     paths = sorted(str(p.relative_to(ROOT)) for p in TASKS.rglob("*.yaml"))
-    for text in _tables_at(WIDTHS, ["evaluate", "tasks", "--jobs", "1"], monkeypatch):
+    for text in tables_of(TABLE_CASES["evaluate-all--table"]):
         summary = text[text.index("Summary:") :]
         assert all(path in summary for path in paths)
 
