@@ -20,7 +20,7 @@ from ergofatigue.model import fatigue, schedule
 from ergofatigue.pipeline import recording as motion
 from ergofatigue.pipeline.evaluate import evaluate
 from ergofatigue.taskfile import load_task, task_from_data
-from tests.conftest import ROOT, run_cli
+from tests.conftest import ROOT
 from tests.iotools.test_recording import _csv_lines, _good
 from tests.pipeline.recording_files import (
     DRILL_LOADS,
@@ -38,16 +38,14 @@ from tests.pipeline.recording_files import (
 
 
 # ------------------------------------------------------------------------------ bad files
-def test_a_bad_recording_exits_2_with_one_line(tmp_path):
+def test_a_bad_recording_exits_2_with_one_line(tmp_path, capsys):
     lines = _csv_lines(*_good())
     lines[5] = "0.04,abc,90.000"
     (tmp_path / "r.csv").write_text("\n".join(lines) + "\n")
     task = write_task(tmp_path, {"file": "r.csv"}, loads=DRILL_LOADS)
-    out = run_cli("evaluate", task)
-    assert out.returncode == 2
-    assert out.stderr.decode().splitlines() == [
-        f"{tmp_path / 'r.csv'}:6: shoulder_flexion: 'abc' is not a number"
-    ]
+    code, _, err = cli_in_process(capsys, "evaluate", task)
+    assert code == 2
+    assert err.splitlines() == [f"{tmp_path / 'r.csv'}:6: shoulder_flexion: 'abc' is not a number"]
 
 
 def test_a_recording_shorter_than_the_smoothing_window_is_refused(tmp_path):
