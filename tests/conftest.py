@@ -7,8 +7,11 @@ from __future__ import annotations
 import io
 import os
 import shutil
+import signal
 import subprocess
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -90,6 +93,24 @@ def run_in_process(
     finally:
         sys.stdin = stdin
     return subprocess.CompletedProcess(["ergofatigue", *map(str, args)], code, stdout, stderr)
+
+
+@contextmanager
+def no_hang(seconds: float = 10.0) -> Iterator[None]:
+    """Raise TimeoutError in the main thread if the block runs longer than ``seconds`` (a
+    call that blocks, such as opening a FIFO, is interrupted): a hang fails the test instead
+    of stopping the suite."""
+
+    def alarm(signum, frame):
+        raise TimeoutError(f"the block ran longer than {seconds} s")
+
+    previous = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 @pytest.fixture

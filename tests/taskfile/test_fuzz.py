@@ -22,12 +22,10 @@ import copy
 import itertools
 import math
 import os
-import signal
 import types
 import typing
 import warnings
 from collections import Counter
-from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -39,6 +37,7 @@ from pydantic.fields import FieldInfo
 from ergofatigue.errors import TaskFileError
 from ergofatigue.pipeline.evaluate import evaluate
 from ergofatigue.taskfile import Task, load_task, parse_yaml, task_from_data
+from tests.conftest import no_hang
 
 ROOT = Path(__file__).resolve().parents[2]
 SEED_FILES = sorted(
@@ -83,22 +82,6 @@ def fuzz_settings(examples: int):
             HealthCheck.filter_too_much,
         ],
     )
-
-
-@contextmanager
-def no_hang(seconds: float = 10.0):
-    """Raise TimeoutError in the main thread if the block runs longer than ``seconds``."""
-
-    def alarm(signum, frame):
-        raise TimeoutError(f"a fuzz case ran longer than {seconds} s")
-
-    previous = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
 
 
 def check_problems(error: TaskFileError, path: str) -> None:

@@ -2,7 +2,9 @@
 
 A FIFO given as a task file, as a strength table or inside a batch folder used to block
 forever; ``/dev/zero`` was read up to the size limit (or called a missing file). Every test that
-could hang runs with a timeout, so a regression fails instead of stopping the suite.
+could hang runs with a timeout, so a regression fails instead of stopping the suite: the
+console script with one (one smoke test), the command line in this process within
+:func:`tests.conftest.no_hang`, the loaders in a thread.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import pytest
 
 from ergofatigue.errors import TaskFileError
 from ergofatigue.taskfile import load_task
-from tests.conftest import TASKS, run_cli
+from tests.conftest import TASKS, no_hang, run_cli
 
 pytestmark = pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
 
@@ -64,11 +66,12 @@ def test_a_fifo_task_file_through_the_console_script(tmp_path):
     assert b"Fuselage drilling" in out.stdout  # the other file is still evaluated
 
 
-def test_a_fifo_inside_a_batch_folder_does_not_block(tmp_path):
+def test_a_fifo_inside_a_batch_folder_does_not_block(tmp_path, cli):
     """Nor is it skipped in silence: a task file the batch cannot read is its problem."""
     os.mkfifo(tmp_path / "pipe.yaml")
     (tmp_path / "box.yaml").write_text(TASK)
-    out = run_cli("evaluate", ".", "--format", "csv", cwd=tmp_path, timeout=30)
+    with no_hang(30):  # a blocked open is interrupted: an internal error, exit code 3
+        out = cli("evaluate", ".", "--format", "csv", cwd=tmp_path)
     assert b"Fuselage drilling" in out.stdout
     assert out.returncode == 2 and b"Traceback" not in out.stderr
     assert out.stderr.decode().splitlines()[0] == (
@@ -76,12 +79,13 @@ def test_a_fifo_inside_a_batch_folder_does_not_block(tmp_path):
     )
 
 
-def test_a_link_to_a_fifo_inside_a_batch_folder_is_its_problem_too(tmp_path):
+def test_a_link_to_a_fifo_inside_a_batch_folder_is_its_problem_too(tmp_path, cli):
     """A link to a special file is read as a task file (and refused), never skipped."""
     os.mkfifo(tmp_path / "pipe")
     (tmp_path / "link.yaml").symlink_to(tmp_path / "pipe")
     (tmp_path / "box.yaml").write_text(TASK)
-    out = run_cli("validate", ".", cwd=tmp_path, timeout=30)
+    with no_hang(30):
+        out = cli("validate", ".", cwd=tmp_path)
     assert out.returncode == 2 and b"Traceback" not in out.stderr
     assert out.stderr.decode().splitlines()[0] == (
         "link.yaml: cannot read the file: it is a FIFO (named pipe), not a regular file"
