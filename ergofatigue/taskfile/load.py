@@ -17,7 +17,7 @@ from ergofatigue.taskfile.config import project_config, with_project_defaults, w
 from ergofatigue.taskfile.reading import KeyLines, read_text
 from ergofatigue.taskfile.schema import Task
 from ergofatigue.taskfile.wording import line_of, problems_of
-from ergofatigue.taskfile.yaml_loading import load_yaml
+from ergofatigue.taskfile.yaml_loading import load_yaml, too_many_values
 
 
 def parse_yaml(text: str, path: str, with_lines: bool = True) -> tuple[Any, KeyLines | None]:
@@ -30,6 +30,9 @@ def parse_yaml(text: str, path: str, with_lines: bool = True) -> tuple[Any, KeyL
     if yaml_fast.AVAILABLE:
         try:
             return yaml_fast.quick_load(text, with_lines)
+        except yaml_fast.TooManyValues:
+            # What load_yaml says after building it all (about three times slower).
+            raise TaskFileError.single(path, "", too_many_values(aliased=False)) from None
         except yaml_fast.NotPlain:
             pass
     return load_yaml(text, path)

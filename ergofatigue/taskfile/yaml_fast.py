@@ -8,7 +8,8 @@ cores, on either side of the batch target of 1 000 tasks/s. Per generated task, 
 It builds mappings, lists and untagged scalars only: no anchors, aliases, tags, merge keys or
 duplicate keys, at most :data:`MAX_DEPTH` deep and :data:`MAX_VALUES` values, and resolves
 scalars exactly as the careful loader's :class:`Resolver`. On anything else it raises
-:class:`NotPlain` and the careful loader reads the text (and words what is wrong).
+:class:`NotPlain` and the careful loader reads the text (and words what is wrong); a plain
+document of more values raises :class:`TooManyValues`, the careful loader's refusal.
 ``tests/taskfile/test_yaml_fast.py`` checks that both build the same data and lines.
 """
 
@@ -34,6 +35,11 @@ AVAILABLE = _Parser is not None
 class NotPlain(Exception):
     """The text uses something :func:`quick_load` leaves to the careful loader (or is not
     valid)."""
+
+
+class TooManyValues(Exception):
+    """A plain document of more than :data:`MAX_VALUES` values (keys not counted, as the
+    careful loader counts them): refused as it would refuse it, without reading it again."""
 
 
 _YAML = "tag:yaml.org,2002:"
@@ -73,7 +79,8 @@ def quick_load(text: str, with_lines: bool = True) -> tuple[Any, KeyLines | None
     scalars, no anchors, aliases, tags, merge keys or duplicate keys, at most
     :data:`MAX_DEPTH` deep and :data:`MAX_VALUES` values. It builds the same data and lines as
     :mod:`~ergofatigue.taskfile.yaml_loading` about 3× faster (no nodes, no constructor
-    machinery); on anything else it raises :class:`NotPlain`.
+    machinery); on anything else it raises :class:`NotPlain`. A document that is plain
+    throughout but holds more values raises :class:`TooManyValues`.
     ``with_lines=False`` skips the lines (``None``): they are only needed to report problems.
     """
     try:
@@ -87,9 +94,12 @@ def quick_load(text: str, with_lines: bool = True) -> tuple[Any, KeyLines | None
         start = get()
         if type(start) is not yaml.DocumentStartEvent or start.version or start.tags:
             raise NotPlain
-        root, key_lines = _document(get, with_lines)
+        root, key_lines, values = _document(get, with_lines)
         if type(get()) is not yaml.DocumentEndEvent or type(get()) is not yaml.StreamEndEvent:
             raise NotPlain  # more than one document
+        if values > MAX_VALUES:
+            # The careful loader would build it (it is plain) and then refuse it by its count.
+            raise TooManyValues
         return root, key_lines if with_lines else None
     except (yaml.YAMLError, ValueError, TypeError, KeyError, OverflowError) as error:
         raise NotPlain from error
@@ -100,9 +110,9 @@ def quick_load(text: str, with_lines: bool = True) -> tuple[Any, KeyLines | None
 _NO_KEY = object()
 
 
-def _document(get, with_lines: bool) -> tuple[Any, KeyLines]:
-    """The root value of one document and the lines of its keys and items, from the events
-    ``get`` returns after the document's start."""
+def _document(get, with_lines: bool) -> tuple[Any, KeyLines, int]:
+    """The root value of one document, the lines of its keys and items and the number of its
+    values (keys not counted), from the events ``get`` returns after the document's start."""
     # One loop over the events with the state in locals: the measured fast path (module
     # docstring). Its one call per event (_value) measured no slower than the inlined loop.
     mapping_end, sequence_end = yaml.MappingEndEvent, yaml.SequenceEndEvent
@@ -122,17 +132,14 @@ def _document(get, with_lines: bool) -> tuple[Any, KeyLines]:
             if key is not _NO_KEY:
                 raise NotPlain  # a key without its value: not from libyaml, but be sure
             if not stack:
-                return root, key_lines
+                return root, key_lines, values
             container, lines, is_list, key = stack.pop()
             continue
         value, opened = _value(event, kind, len(stack))
-        values += 1
-        if values > MAX_VALUES:
-            raise NotPlain  # the loaders refuse it, with their message
         if root is _NO_KEY:
             root = value
             if not opened:
-                return root, key_lines  # the document is one scalar
+                return root, key_lines, 1  # the document is one scalar
         elif is_list:
             if lines is not None:
                 lines[len(container)] = event.start_mark.line + 1
@@ -147,6 +154,7 @@ def _document(get, with_lines: bool) -> tuple[Any, KeyLines]:
         else:
             container[key] = value
             key = _NO_KEY
+        values += 1  # the root, an item or a value (keys are not values)
         if opened:
             if container is not None:
                 stack.append((container, lines, is_list, key))

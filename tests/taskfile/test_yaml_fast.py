@@ -15,7 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ergofatigue.errors import TaskFileError
-from ergofatigue.taskfile import yaml_fast
+from ergofatigue.taskfile import parse_yaml, yaml_fast, yaml_loading
 from ergofatigue.taskfile.yaml_loading import load_yaml
 from tests.conftest import ROOT, TASKS
 
@@ -36,11 +36,16 @@ def _lines_by_path(data, key_lines, prefix=()) -> dict:
 def _same_as_the_loader(text: str) -> bool:
     """Assert agreement; return whether the quick builder took the text."""
     try:
-        careful = load_yaml(text, "t.yaml")
-    except TaskFileError:
-        careful = None
+        careful, refusal = load_yaml(text, "t.yaml"), None
+    except TaskFileError as error:
+        careful, refusal = None, str(error)
     try:
         quick = yaml_fast.quick_load(text)
+    except yaml_fast.TooManyValues:  # refused by parse_yaml, in the loader's words
+        with pytest.raises(TaskFileError) as caught:
+            parse_yaml(text, "t.yaml")
+        assert refusal is not None and str(caught.value) == refusal
+        return False
     except yaml_fast.NotPlain:
         return False
     assert careful is not None, "the quick builder accepted a text the loader refuses"
@@ -63,6 +68,33 @@ def test_the_corpus_loads_the_same(path):
     taken = _same_as_the_loader(text)
     if path.is_relative_to(TASKS):
         assert taken, "a shipped task file should take the quick path"
+
+
+@pytest.mark.parametrize("keys", [39, 40])
+def test_values_over_the_limit_are_refused_as_the_loader_refuses_them(monkeypatch, keys):
+    """Keys are not values (the loader counts values only): 39 keys and their values and the
+    root are 40 values, built quickly and alike at a limit of 40; one more key is refused
+    quickly, in the loader's words, without a second reading of the text."""
+    monkeypatch.setattr(yaml_loading, "MAX_VALUES", 40)
+    monkeypatch.setattr(yaml_fast, "MAX_VALUES", 40)
+    text = "".join(f"k{i}: {i}\n" for i in range(keys))
+    assert _same_as_the_loader(text) is (keys == 39)
+    if keys == 40:
+        with pytest.raises(yaml_fast.TooManyValues):
+            yaml_fast.quick_load(text, with_lines=False)
+
+
+def test_a_problem_after_the_value_limit_is_the_one_reported(monkeypatch):
+    """A document the quick builder leaves to the loader further on (here a duplicate key) is
+    still refused for that, as the loader refuses it, not for its size."""
+    monkeypatch.setattr(yaml_loading, "MAX_VALUES", 40)
+    monkeypatch.setattr(yaml_fast, "MAX_VALUES", 40)
+    text = "".join(f"k{i}: {i}\n" for i in range(50)) + "k0: again\n"
+    with pytest.raises(TaskFileError, match="duplicate key") as caught:
+        parse_yaml(text, "t.yaml")
+    with pytest.raises(TaskFileError) as careful:
+        load_yaml(text, "t.yaml")
+    assert str(caught.value) == str(careful.value)
 
 
 SPELLINGS = [
