@@ -4,6 +4,7 @@ few smoke tests that need a real process)."""
 
 from __future__ import annotations
 
+import importlib.util
 import io
 import os
 import shutil
@@ -117,6 +118,30 @@ def no_hang(seconds: float = 10.0) -> Iterator[None]:
 def cli():
     """The command line, run in this process as the console script would run it."""
     return run_in_process
+
+
+def docs_script(name: str):
+    """A script of ``docs/`` (``make_figures``, ``generate_reference``) imported as a module."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "docs" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+#: The tests that read :func:`readme_pictures` run in one test process (pytest-xdist).
+README_PICTURES = pytest.mark.xdist_group("readme-pictures")
+
+
+@pytest.fixture(scope="session")
+def readme_pictures(tmp_path_factory) -> list[Path]:
+    """What ``docs/make_figures.py`` writes (the README's two pictures, about a second of
+    drawing), drawn once into a temporary folder: tests/test_docs.py runs the script as the
+    docs show it, tests/render/test_plots.py compares its pictures with the shipped ones."""
+    here = os.getcwd()
+    try:
+        return docs_script("make_figures").main(tmp_path_factory.mktemp("pictures"))
+    finally:
+        os.chdir(here)  # the script works from the repository's root
 
 
 #: The exit code and stderr of evaluating the paper's drilling task without rest

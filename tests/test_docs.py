@@ -21,19 +21,19 @@
 from __future__ import annotations
 
 import importlib
-import importlib.util
 import json
 import re
 import shlex
 import shutil
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 import yaml
 
-from tests.conftest import ROOT, run_main
+from tests.conftest import README_PICTURES, ROOT, docs_script, run_main
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -45,13 +45,6 @@ ALL_PAGES = [*PAGES, ROOT / "CHANGELOG.md"]
 #: Options whose value is a file the command writes: redirected to tmp_path in the tests.
 WRITES = {"--output", "-o", "--junit", "--plot", "--plot-data", "--trace"}
 MARKER = re.compile(r"^<!-- (shipped|save as|fragment of): (\S+) -->$")
-
-
-def _module(name: str, path: Path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def _taskfile():
@@ -176,8 +169,12 @@ def _exit_code(comment: str) -> int | None:
     return int(found[1]) if found else None
 
 
-def run_line(line: str, tmp_path: Path, expected: int | None = None) -> None:
-    """Check or run one shell line of the docs (see the module docstring)."""
+def run_line(
+    line: str, tmp_path: Path, pictures: Callable[[], list[Path]], expected: int | None = None
+) -> None:
+    """Check or run one shell line of the docs (see the module docstring); ``pictures`` gives
+    what ``docs/make_figures.py`` wrote (it runs once for the tests: the readme_pictures
+    fixture)."""
     if "#" in line:
         line, comment = line.split("#", 1)
         expected = _exit_code(comment) if _exit_code(comment) is not None else expected
@@ -204,9 +201,9 @@ def run_line(line: str, tmp_path: Path, expected: int | None = None) -> None:
             ci = (ROOT / ".ci" / "run").read_text().splitlines()[-1]
             assert line.strip() == ci, f"{line!r} is not .ci/run's test command"
         elif head in ("python", "python3") and words[1] == "docs/make_figures.py":
-            _module("make_figures", ROOT / "docs" / "make_figures.py").main(tmp_path)
+            assert all(path.is_file() for path in pictures())
         elif head in ("python", "python3") and words[1] == "docs/generate_reference.py":
-            generator = _module("generate_reference", ROOT / "docs" / "generate_reference.py")
+            generator = docs_script("generate_reference")
             assert generator.main(["--check"]) == 0
         elif head in ("python", "python3") and words[1].startswith("bench/"):
             # Benchmarks take minutes: the script must exist and say how it is run.
@@ -231,11 +228,22 @@ def _sh_lines(block: Block) -> list[tuple[str, int | None]]:
 SH_BLOCKS = [b for b in ALL_BLOCKS if b.lang == "sh"]
 
 
-@pytest.mark.parametrize("block", SH_BLOCKS, ids=_ids(SH_BLOCKS))
-def test_sh_blocks_run(block, tmp_path, monkeypatch):
+def _pictures(request) -> Callable[[], list[Path]]:
+    return lambda: request.getfixturevalue("readme_pictures")
+
+
+@pytest.mark.parametrize(
+    "block",
+    [
+        pytest.param(b, marks=README_PICTURES) if "docs/make_figures.py" in b.text else b
+        for b in SH_BLOCKS
+    ],
+    ids=_ids(SH_BLOCKS),
+)
+def test_sh_blocks_run(block, tmp_path, monkeypatch, request):
     monkeypatch.chdir(ROOT)
     for line, expected in _sh_lines(block):
-        run_line(line, tmp_path, expected)
+        run_line(line, tmp_path, _pictures(request), expected)
 
 
 OTHER_YAML = [b for b in ALL_BLOCKS if b.lang == "yaml" and not _is_task(b)]
@@ -244,13 +252,13 @@ STEP = re.compile(r"^\s*(?:- )?(?:run|entry): (.+)$")
 
 
 @pytest.mark.parametrize("block", OTHER_YAML, ids=_ids(OTHER_YAML))
-def test_other_yaml_blocks_parse_and_their_commands_run(block, tmp_path, monkeypatch):
+def test_other_yaml_blocks_parse_and_their_commands_run(block, tmp_path, monkeypatch, request):
     monkeypatch.chdir(ROOT)
     assert yaml.safe_load(block.text) is not None, block
     for line in block.text.splitlines():
         step = STEP.match(line)
         if step:
-            run_line(step[1], tmp_path)
+            run_line(step[1], tmp_path, _pictures(request))
 
 
 TOML_BLOCKS = [b for b in ALL_BLOCKS if b.lang == "toml"]
@@ -288,14 +296,14 @@ def test_json_blocks_parse():
 def test_generated_sections_are_up_to_date():
     """The field table is the schema's and every shown command output is what it prints:
     run ``python docs/generate_reference.py`` after changing either."""
-    generator = _module("generate_reference", ROOT / "docs" / "generate_reference.py")
+    generator = docs_script("generate_reference")
     for page in PAGES:
         text = page.read_text(encoding="utf-8")
         assert generator.generated(text) == text, f"{page.relative_to(ROOT)} is out of date"
 
 
 def test_field_reference_lists_every_schema_field():
-    generator = _module("generate_reference", ROOT / "docs" / "generate_reference.py")
+    generator = docs_script("generate_reference")
     page = (ROOT / "docs" / "task-files.md").read_text(encoding="utf-8")
     assert generator.FIELD_BEGIN in page
     schema = generator.task_schema()

@@ -11,7 +11,6 @@ for a value reached through up to a few hundred phases of repeated multiplicatio
 from __future__ import annotations
 
 import csv
-import importlib.util
 import io
 import math
 import subprocess
@@ -32,7 +31,7 @@ from ergofatigue.pipeline.members import task_population
 from ergofatigue.pipeline.schedule import duty_cycle_grid, schedule_task
 from ergofatigue.render import plots as plot
 from ergofatigue.taskfile import load_task
-from tests.conftest import ROOT, TASKS
+from tests.conftest import README_PICTURES, ROOT, TASKS, docs_script
 
 K_S = 1.0 / 60.0  # Table 1: k = 1 min^-1, per second
 R_S = 2.4 / 60.0  # Table 1: R = 2.4 min^-1, per second
@@ -428,25 +427,30 @@ def test_strength_surface_panels(tmp_path):
 # --------------------------------------------------------------------------- files
 
 
-def test_every_kind_renders_to_png_and_svg(
-    evaluation_fig, schedule_fig, grid_fig, optimized, grid, task, tmp_path
-):
+def _strength_figure(tmp_path):
     surface_task = tmp_path / "surface.yaml"
     surface_task.write_text(SURFACE_TASK, encoding="utf-8")
-    built = {
-        "evaluate": evaluation_fig,
-        "schedule": schedule_fig,
-        "grid": grid_fig,
-        "optimize": plot.optimize_figure(optimized),
-        "strength": plot.strength_figure(
-            figures.surface_curves(
-                load_task(surface_task),
-                evaluate(load_task(surface_task), str(surface_task)),
-            ),
-            evaluate(load_task(surface_task), str(surface_task)),
-        ),
-    }
-    for (name, figure), fmt in ((f, fmt) for f in built.items() for fmt in ("png", "svg")):
+    result = evaluate(load_task(surface_task), str(surface_task))
+    return plot.strength_figure(figures.surface_curves(load_task(surface_task), result), result)
+
+
+#: Each kind of figure, from the module's fixtures (``get``) or built here.
+FIGURES = {
+    "evaluate": lambda get, tmp_path: get("evaluation_fig"),
+    "schedule": lambda get, tmp_path: get("schedule_fig"),
+    "grid": lambda get, tmp_path: get("grid_fig"),
+    "optimize": lambda get, tmp_path: plot.optimize_figure(get("optimized")),
+    "strength": lambda get, tmp_path: _strength_figure(tmp_path),
+}
+
+
+# One test per kind: rendering is most of the time (about 0.5 s a file for two panels, 1-2.5 s
+# for the six of optimize; constrained layout draws each figure twice per file), and the kinds
+# can then run in parallel.
+@pytest.mark.parametrize("name", list(FIGURES))
+def test_every_kind_renders_to_png_and_svg(name, request, tmp_path):
+    figure = FIGURES[name](request.getfixturevalue, tmp_path)
+    for fmt in ("png", "svg"):
         path = tmp_path / f"{name}.{fmt}"
         plot.write_outputs(figure, path, None)
         data = path.read_bytes()
@@ -463,11 +467,11 @@ def test_every_kind_renders_to_png_and_svg(
         else:
             assert ET.fromstring(data).tag == "{http://www.w3.org/2000/svg}svg"
     assert list(tmp_path.glob(".*.tmp")) == []  # written atomically: no temporary left over
-    # Reproducible: no date in the file, fixed SVG ids; equal figures give equal bytes.
-    assert (
-        plot.render(plot.duty_grid_figure(grid, figures.duty_member(task, grid)), "svg")
-        == (tmp_path / "grid.svg").read_bytes()
-    )
+    if name == "grid":
+        # Reproducible: no date in the file, fixed SVG ids; equal figures give equal bytes.
+        grid, task = request.getfixturevalue("grid"), request.getfixturevalue("task")
+        again = plot.duty_grid_figure(grid, figures.duty_member(task, grid))
+        assert plot.render(again, "svg") == (tmp_path / "grid.svg").read_bytes()
 
 
 def test_plot_data_rows_are_the_plotted_lines(schedule_fig):
@@ -638,16 +642,11 @@ def test_matplotlib_is_imported_only_for_plots():
 # --------------------------------------------------------------------------- README pictures
 
 
-def test_readme_pictures_are_small_and_regenerated_by_the_documented_commands(
-    monkeypatch, tmp_path
-):
-    spec = importlib.util.spec_from_file_location("make_figures", ROOT / "docs" / "make_figures.py")
-    make_figures = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(make_figures)
+@README_PICTURES
+def test_readme_pictures_are_small_and_regenerated_by_the_documented_commands(readme_pictures):
+    make_figures = docs_script("make_figures")
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    monkeypatch.chdir(ROOT)  # the script changes to the repository; restore afterwards
-    fresh = make_figures.main(tmp_path)
-    for (picture, command), made in zip(make_figures.COMMANDS, fresh, strict=True):
+    for (picture, command), made in zip(make_figures.COMMANDS, readme_pictures, strict=True):
         shipped = (ROOT / "docs" / picture).read_bytes()
         assert shipped.startswith(PNG_MAGIC) and len(shipped) <= 150 * 1024
         assert f"](docs/{picture})" in readme  # shown in the README
