@@ -19,7 +19,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import brentq
 from scipy.special import lambertw
-from scipy.stats import truncnorm
 
 from ergofatigue.errors import TaskFileError
 from ergofatigue.model import fatigue, schedule
@@ -183,8 +182,16 @@ def test_paper_z_columns_bracket_the_30_30_boundary():
 # --------------------------------------------------------------------------- spread of k
 
 
+#: The tests that need scipy.stats (0.4 s to import, after the rest of scipy) import it
+#: themselves and run in one test process (pytest-xdist): the others do not wait for it.
+SCIPY_STATS = pytest.mark.xdist_group("scipy.stats")
+
+
+@SCIPY_STATS
 def test_k_law_is_scipys_truncated_normal():
     """k_quantile/k_cdf/truncated mean against scipy.stats.truncnorm (independent code)."""
+    from scipy.stats import truncnorm
+
     for mean, sd, _ in PUBLISHED_FATIGUE_RATES_PER_MIN.values():
         law = truncnorm(-mean / sd, np.inf, loc=mean, scale=sd)
         q = np.array([1e-6, 0.05, 0.25, 0.5, 0.75, 0.95, 1 - 1e-9])
@@ -238,6 +245,8 @@ def _monte_carlo(joints, verdict, job, n, seed):
     truncnorm. The verdicts are computed without ergofatigue.pipeline.capability: endurance_time_s,
     first_failure, is_sustainable. Returns the shares and the number of workers kept.
     """
+    from scipy.stats import truncnorm
+
     rng = np.random.default_rng(seed)
     z, q = rng.standard_normal(n), rng.random(n)
     # Workers have a positive strength at every joint: drop the others (conditioning).
@@ -276,6 +285,7 @@ def _monte_carlo(joints, verdict, job, n, seed):
     return np.array(per_joint), capable.mean(), n
 
 
+@SCIPY_STATS
 @pytest.mark.parametrize(
     "verdict, job",
     [
