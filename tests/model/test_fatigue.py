@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 from ergofatigue.model import fatigue
+from tests.batched import cases, examples
 
 K, R = 1.0, 2.4  # per minute, Table 1
 
@@ -88,38 +89,43 @@ times = st.floats(0.0, 1e5)
 modes = st.sampled_from(["switch", "combined"])
 
 
-@settings(max_examples=300, deadline=None)
-@given(loads, strengths, times, times, modes)
-def test_capacity_stays_in_bounds_and_falls_with_time(load, mvc, t1, t2, mode):
-    a, b = sorted((t1, t2))
+# 20 cases per hypothesis example, checked in one vectorised call (tests/batched.py).
+@settings(max_examples=examples(300), deadline=None)
+@given(cases(loads, strengths, times, times), modes)
+def test_capacity_stays_in_bounds_and_falls_with_time(drawn, mode):
+    load, mvc, t1, t2 = drawn
+    a, b = np.minimum(t1, t2), np.maximum(t1, t2)
     fa = fatigue.capacity_nm(a, load, mvc, mode=mode)
     fb = fatigue.capacity_nm(b, load, mvc, mode=mode)
     eps = 1e-12 * mvc  # round-off of the affine form
-    assert 0.0 <= fb <= fa + eps and fa <= mvc + eps
-    if load / mvc * b / 60 < 700:  # beyond that exp() underflows to 0 in float64
-        assert fb > 0.0
+    assert np.all((0.0 <= fb) & (fb <= fa + eps) & (fa <= mvc + eps))
+    representable = load / mvc * b / 60 < 700  # beyond that exp() underflows to 0 in float64
+    assert np.all(fb[representable] > 0.0)
 
 
-@settings(max_examples=300, deadline=None)
-@given(loads, loads, strengths, times, modes)
-def test_heavier_load_drains_more_and_endures_less(l1, l2, mvc, t, mode):
-    light, heavy = sorted((l1, l2))
+@settings(max_examples=examples(300), deadline=None)
+@given(cases(loads, loads, strengths, times), modes)
+def test_heavier_load_drains_more_and_endures_less(drawn, mode):
+    l1, l2, mvc, t = drawn
+    light, heavy = np.minimum(l1, l2), np.maximum(l1, l2)
     eps = 1e-12 * mvc  # round-off of the affine form: equal loads may differ by an ulp
-    assert (
+    assert np.all(
         fatigue.capacity_nm(t, heavy, mvc, mode=mode)
         <= fatigue.capacity_nm(t, light, mvc, mode=mode) + eps
     )
-    assert fatigue.endurance_time_s(heavy, mvc, mode=mode) <= fatigue.endurance_time_s(
-        light, mvc, mode=mode
+    assert np.all(
+        fatigue.endurance_time_s(heavy, mvc, mode=mode)
+        <= fatigue.endurance_time_s(light, mvc, mode=mode)
     )
 
 
-@settings(max_examples=300, deadline=None)
-@given(st.floats(0.0, 1.0), strengths, times, times)
-def test_recovery_never_exceeds_mvc(fraction, mvc, t1, t2):
-    a, b = sorted((t1, t2))
+@settings(max_examples=examples(300), deadline=None)
+@given(cases(st.floats(0.0, 1.0), strengths, times, times))
+def test_recovery_never_exceeds_mvc(drawn):
+    fraction, mvc, t1, t2 = drawn
+    a, b = np.minimum(t1, t2), np.maximum(t1, t2)
     f0 = fraction * mvc
     fa = fatigue.capacity_nm(a, 0.0, mvc, initial_nm=f0)
     fb = fatigue.capacity_nm(b, 0.0, mvc, initial_nm=f0)
     eps = 1e-12 * mvc  # F_eq + (F0 − F_eq)·e^0 may differ from F0 in the last bit
-    assert f0 - eps <= fa <= fb + eps and fb <= mvc
+    assert np.all((f0 - eps <= fa) & (fa <= fb + eps) & (fb <= mvc))
