@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 from ergofatigue.errors import Problem
 from ergofatigue.pipeline.batch import Checked
 from ergofatigue.render.junit import junit_xml, xml_text
+from tests.batched import examples, many
 
 
 def reference_junit_xml(checked, suite_name: str = "ergofatigue") -> str:
@@ -57,13 +58,15 @@ files = st.one_of(
 )
 
 
-@settings(max_examples=300, deadline=None)
-@given(st.lists(files, max_size=5))
-def test_the_writer_writes_what_elementtree_writes_and_it_parses(checked):
-    text = junit_xml(checked)
-    assert text == reference_junit_xml(checked)
-    root = ET.fromstring(text.encode())
-    assert len(root.findall("testsuite/testcase")) == len(checked)
+# 300 reports, 20 per hypothesis example (tests/batched.py).
+@settings(max_examples=examples(300), deadline=None)
+@given(many(st.lists(files, max_size=5)))
+def test_the_writer_writes_what_elementtree_writes_and_it_parses(reports):
+    for checked in reports:
+        text = junit_xml(checked)
+        assert text == reference_junit_xml(checked)
+        root = ET.fromstring(text.encode())
+        assert len(root.findall("testsuite/testcase")) == len(checked)
 
 
 def test_characters_xml_cannot_hold_are_escaped():

@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 from ergofatigue.errors import TaskFileError
 from ergofatigue.taskfile import parse_yaml, yaml_fast, yaml_loading
 from ergofatigue.taskfile.yaml_loading import load_yaml
+from tests.batched import examples, many
 from tests.conftest import ROOT, TASKS
 
 pytestmark = pytest.mark.skipif(not yaml_fast.AVAILABLE, reason="PyYAML built without libyaml")
@@ -183,31 +184,39 @@ def documents(draw, depth=0):
     return "\n" + "\n".join(lines)
 
 
-# 400 random documents: ~2 s; each draws keys, nesting, quoting and every scalar spelling the
-# resolvers know, so more examples mostly repeat shapes already seen.
-@settings(max_examples=400, deadline=None)
-@given(documents())
-def test_random_documents_load_the_same(text):
-    _same_as_the_loader(text.lstrip("\n") + "\n")
+# 400 random documents, 20 per hypothesis example (tests/batched.py); each draws keys,
+# nesting, quoting and every scalar spelling the resolvers know, so more examples mostly repeat
+# shapes already seen.
+@settings(max_examples=examples(400), deadline=None)
+@given(many(documents()))
+def test_random_documents_load_the_same(texts):
+    for text in texts:
+        _same_as_the_loader(text.lstrip("\n") + "\n")
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(300), deadline=None)
 @given(
-    st.recursive(
-        st.none()
-        | st.booleans()
-        | st.integers()
-        | st.floats(allow_nan=False)
-        | st.text(max_size=8),
-        lambda inner: (
-            st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=5), inner, max_size=4)
-        ),
-        max_leaves=30,
-    ),
-    st.booleans(),
+    many(
+        st.tuples(
+            st.recursive(
+                st.none()
+                | st.booleans()
+                | st.integers()
+                | st.floats(allow_nan=False)
+                | st.text(max_size=8),
+                lambda inner: (
+                    st.lists(inner, max_size=4)
+                    | st.dictionaries(st.text(max_size=5), inner, max_size=4)
+                ),
+                max_leaves=30,
+            ),
+            st.booleans(),
+        )
+    )
 )
-def test_dumped_documents_take_the_quick_path(data, flow):
+def test_dumped_documents_take_the_quick_path(documents):
     """What PyYAML writes (as editors and scripts do) is plain: the quick builder takes it
     (unless it spells a value the quick builder leaves to the loaders) and agrees."""
-    text = yaml.safe_dump({"root": data}, default_flow_style=flow, allow_unicode=True)
-    _same_as_the_loader(text)
+    for data, flow in documents:
+        text = yaml.safe_dump({"root": data}, default_flow_style=flow, allow_unicode=True)
+        _same_as_the_loader(text)
