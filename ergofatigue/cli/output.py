@@ -97,6 +97,17 @@ def print_problems(problems: Iterable[Problem]) -> None:
         print(problem, file=sys.stderr)
 
 
+def write_stdout(text: str) -> None:
+    """Write a whole report to stdout. A reader that leaves (``| head``) raises
+    :class:`ReaderLeft`: left a BrokenPipeError (an OSError, errno EPIPE), typer would end the
+    run with exit code 1 before main() ends it quietly with 0."""
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise ReaderLeft from None
+
+
 def emit(
     fmt: Format,
     document: BaseModel,
@@ -121,7 +132,6 @@ def emit(
         terminal.print_to_stdout(sections())
         return
     if output is None:
-        sys.stdout.write(text)
-        sys.stdout.flush()
+        write_stdout(text)
     elif text:  # nothing to report (every file failed): no empty file, the old one stays
         write_atomic(output, text)

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import json
-import sys
 
 from ergofatigue.cli.options import FormatOption, OutputOption
-from ergofatigue.cli.output import check_outputs, emit, output_format
+from ergofatigue.cli.output import check_outputs, emit, output_format, write_stdout
 from ergofatigue.iotools.atomic import write_atomic
 from ergofatigue.pipeline import compare as comparison
 from ergofatigue.pipeline.provenance_notes import strength_set_list
@@ -61,6 +60,6 @@ def schema(output: OutputOption = None) -> None:
     check_outputs([], output=output)
     text = json.dumps(task_json_schema(), indent=2) + "\n"
     if output is None:
-        sys.stdout.write(text)
+        write_stdout(text)
     else:
         write_atomic(output, text)

@@ -299,8 +299,13 @@ def test_sigkill_mid_write_never_leaves_a_partial_report(tmp_path):
 
 
 def read_first_line_and_leave(*args: str, cwd: Path = ROOT) -> tuple[bytes, int, bytes]:
-    """``ergofatigue ARGS | head -1``: read one line, close the pipe, collect stderr."""
-    env = {**os.environ, "COLUMNS": "200", "NO_COLOR": "1"}
+    """``ergofatigue ARGS | head -1``: read one line, close the pipe, collect stderr.
+
+    Without PYTHONUNBUFFERED: an unbuffered stdout drops what a partial write of a large
+    report leaves (the write returns short, nobody raises), so the pipe never broke for the
+    writer and these tests checked nothing where it was set."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    env |= {"COLUMNS": "200", "NO_COLOR": "1"}
     child = subprocess.Popen(
         [console_script(), *args], cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE
     )
