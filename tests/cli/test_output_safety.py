@@ -13,13 +13,16 @@ under a regular file (``some_file/report.json``).
 
 from __future__ import annotations
 
+import contextlib
 import errno
+import io
 import os
 import signal
 import stat
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -316,6 +319,41 @@ def read_first_line_and_leave(*args: str, cwd: Path = ROOT) -> tuple[bytes, int,
     return first, child.wait(timeout=120), stderr
 
 
+def read_first_line_in_process(*args: str) -> tuple[bytes, int, bytes]:
+    """The same with the command line in this process: its stdout a real pipe whose reader (a
+    thread) takes one line and closes its end while the report is still being written (checked:
+    main() then points stdout at /dev/null). Afterwards stdout is flushed, as the interpreter
+    does at exit: that must not fail either (a process would print "Exception ignored")."""
+    read_end, write_end = os.pipe()
+    first: list[bytes] = []
+
+    def head() -> None:
+        with open(read_end, "rb") as reader:
+            first.append(reader.readline())
+
+    reader = threading.Thread(target=head, daemon=True)
+    reader.start()
+    errors = io.BytesIO()
+    pipe = open(write_end, "w", encoding="utf-8")
+    stderr = io.TextIOWrapper(errors, encoding="utf-8", write_through=True)
+    try:
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setenv("COLUMNS", "200")
+            patch.setenv("NO_COLOR", "1")
+            patch.setattr(sys, "stdout", pipe)
+            patch.setattr(sys, "stderr", stderr)
+            code = cli.main(list(args))
+        pipe.flush()
+        assert os.path.samestat(os.fstat(write_end), os.stat(os.devnull)), "the pipe never broke"
+    finally:
+        stderr.detach()  # keeps the BytesIO open
+        with contextlib.suppress(BrokenPipeError):
+            pipe.close()  # after a failure above only: the flush emptied it otherwise
+    reader.join(timeout=60)
+    assert first, "the reader never got a line"
+    return first[0], code, errors.getvalue()
+
+
 def test_broken_pipe_on_the_tasks_folder_ends_quietly():
     """The command of the issue. Its CSV may fit in the pipe's buffer (then it is all written
     before the reader leaves, and the failing examples give code 1); the test below makes sure
@@ -339,14 +377,21 @@ def many_tasks(tmp_path_factory):
 
 @pytest.mark.parametrize("fmt", ["csv", "json", "markdown", "table"])
 def test_broken_pipe_mid_output_ends_quietly(many_tasks, fmt):
-    first, code, stderr = read_first_line_and_leave("evaluate", str(many_tasks), "--format", fmt)
+    """JSON, written task by task while the worker processes (two chunks of tasks) still send
+    results, through the console script; the other formats, written once every task is
+    evaluated, into a real pipe from this process (one worker: --jobs changes no byte)."""
+    args = ("evaluate", str(many_tasks), "--format", fmt)
+    if fmt == "json":
+        first, code, stderr = read_first_line_and_leave(*args)
+    else:
+        first, code, stderr = read_first_line_in_process(*args, "--jobs", "1")
     assert first.strip()
     assert code == 0
     assert stderr == b"", stderr.decode()
 
 
 def test_broken_pipe_in_schedule_ends_quietly():
-    first, code, stderr = read_first_line_and_leave(
+    first, code, stderr = read_first_line_in_process(
         "schedule", "--work", "1:1000:5", "--rest", "0:1000:5", "--format", "csv"
     )
     assert first.startswith(b"work_s,rest_s")
