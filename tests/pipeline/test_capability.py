@@ -286,6 +286,7 @@ def _monte_carlo(joints, verdict, job, n, seed):
 
 
 @SCIPY_STATS
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "verdict, job",
     [

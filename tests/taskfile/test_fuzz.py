@@ -65,8 +65,9 @@ JARGON = (
 
 OUTCOMES: Counter = Counter()
 #: The last test reads what the others counted in this process: with several test processes,
-#: the whole module runs in one of them, in order.
-pytestmark = pytest.mark.xdist_group("fuzz")
+#: the whole module runs in one of them, in order. Its 1 300 cases take several seconds: slow
+#: (`-m "not slow"` leaves them out locally; the README's command runs them).
+pytestmark = [pytest.mark.xdist_group("fuzz"), pytest.mark.slow]
 
 
 def fuzz_settings(examples: int):
