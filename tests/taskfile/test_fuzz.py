@@ -22,10 +22,12 @@ import copy
 import itertools
 import math
 import os
+import time
 import types
 import typing
 import warnings
 from collections import Counter
+from functools import partial
 from pathlib import Path
 
 import pytest
@@ -70,10 +72,18 @@ OUTCOMES: Counter = Counter()
 pytestmark = [pytest.mark.xdist_group("fuzz"), pytest.mark.slow]
 
 
-def fuzz_settings(examples: int):
+#: Cases drawn per hypothesis example. Its engine spends about 2 ms on each example on the
+#: reference machine, as much as a case takes on average: five per example halve the module's
+#: time for the same number of cases. The deadline stays per case (:data:`CASE_DEADLINE_S`).
+PER_EXAMPLE = 5
+#: A case slower than this fails (hypothesis's deadline was 1000 ms for a one-case example).
+CASE_DEADLINE_S = 1.0
+
+
+def fuzz_settings(cases: int):
     return settings(
-        max_examples=examples * SCALE,
-        deadline=1000,
+        max_examples=cases * SCALE // PER_EXAMPLE,
+        deadline=None,  # per case: outcome_of
         derandomize=SCALE == 1,
         database=None,
         print_blob=True,
@@ -109,8 +119,20 @@ def finite_numbers(value, where="result") -> None:
             finite_numbers(item, f"{where}[{index}]")
 
 
+def several(case: st.SearchStrategy) -> st.SearchStrategy[list]:
+    return st.lists(case, min_size=PER_EXAMPLE, max_size=PER_EXAMPLE)
+
+
 def outcome_of(kind: str, run, path: str = "fuzz.yaml") -> None:
-    """Run one case: it must evaluate or raise TaskFileError, nothing else."""
+    """Run one case: it must evaluate or raise TaskFileError, nothing else, within
+    :data:`CASE_DEADLINE_S`."""
+    start = time.perf_counter()
+    _outcome(kind, run, path)
+    elapsed = time.perf_counter() - start
+    assert elapsed < CASE_DEADLINE_S, f"a {kind} case took {elapsed:.2f} s (> {CASE_DEADLINE_S} s)"
+
+
+def _outcome(kind: str, run, path: str) -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # also without pytest's filterwarnings
         with no_hang():
@@ -424,10 +446,10 @@ def mutated_data(draw):
 
 
 @fuzz_settings(600)
-@given(mutated_data())
-def test_mutated_data_evaluates_or_is_a_task_file_error(case):
-    path, data = case  # the seed's path: files it refers to (CSV tables) resolve beside it
-    outcome_of("data", lambda: task_from_data(data, path), path)
+@given(several(mutated_data()))
+def test_mutated_data_evaluates_or_is_a_task_file_error(cases):
+    for path, data in cases:  # the seed's path: files it refers to (CSV tables) resolve beside it
+        outcome_of("data", partial(task_from_data, data, path), path)
 
 
 # ------------------------------------------------------------------ mutations of the YAML text
@@ -524,16 +546,16 @@ def mutated_text(draw):
     return str(path), "".join(lines)
 
 
+def _from_text(text: str, path: str) -> Task:
+    data, key_lines = parse_yaml(text, path)
+    return task_from_data(data, path, key_lines)
+
+
 @fuzz_settings(400)
-@given(mutated_text())
-def test_mutated_yaml_text_evaluates_or_is_a_task_file_error(case):
-    path, text = case
-
-    def run():
-        data, key_lines = parse_yaml(text, path)
-        return task_from_data(data, path, key_lines)
-
-    outcome_of("text", run, path)
+@given(several(mutated_text()))
+def test_mutated_yaml_text_evaluates_or_is_a_task_file_error(cases):
+    for path, text in cases:
+        outcome_of("text", partial(_from_text, text, path), path)
 
 
 # ------------------------------------------------------------------ bytes injected into files
@@ -561,10 +583,11 @@ def fuzz_file(tmp_path_factory):
 
 
 @fuzz_settings(300)
-@given(raw=mutated_bytes())
-def test_injected_bytes_evaluate_or_are_a_task_file_error(fuzz_file, raw):
-    fuzz_file.write_bytes(raw)
-    outcome_of("bytes", lambda: load_task(fuzz_file), str(fuzz_file))
+@given(raws=several(mutated_bytes()))
+def test_injected_bytes_evaluate_or_are_a_task_file_error(fuzz_file, raws):
+    for raw in raws:
+        fuzz_file.write_bytes(raw)
+        outcome_of("bytes", lambda: load_task(fuzz_file), str(fuzz_file))
 
 
 @pytest.fixture(scope="module", autouse=True)
