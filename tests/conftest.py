@@ -4,11 +4,15 @@ few smoke tests that need a real process)."""
 
 from __future__ import annotations
 
+import importlib.util
 import io
 import os
 import shutil
+import signal
 import subprocess
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -92,10 +96,52 @@ def run_in_process(
     return subprocess.CompletedProcess(["ergofatigue", *map(str, args)], code, stdout, stderr)
 
 
+@contextmanager
+def no_hang(seconds: float = 10.0) -> Iterator[None]:
+    """Raise TimeoutError in the main thread if the block runs longer than ``seconds`` (a
+    call that blocks, such as opening a FIFO, is interrupted): a hang fails the test instead
+    of stopping the suite."""
+
+    def alarm(signum, frame):
+        raise TimeoutError(f"the block ran longer than {seconds} s")
+
+    previous = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
 @pytest.fixture
 def cli():
     """The command line, run in this process as the console script would run it."""
     return run_in_process
+
+
+def docs_script(name: str):
+    """A script of ``docs/`` (``make_figures``, ``generate_reference``) imported as a module."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "docs" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+#: The tests that read :func:`readme_pictures` run in one test process (pytest-xdist).
+README_PICTURES = pytest.mark.xdist_group("readme-pictures")
+
+
+@pytest.fixture(scope="session")
+def readme_pictures(tmp_path_factory) -> list[Path]:
+    """What ``docs/make_figures.py`` writes (the README's two pictures, about a second of
+    drawing), drawn once into a temporary folder: tests/test_docs.py runs the script as the
+    docs show it, tests/render/test_plots.py compares its pictures with the shipped ones."""
+    here = os.getcwd()
+    try:
+        return docs_script("make_figures").main(tmp_path_factory.mktemp("pictures"))
+    finally:
+        os.chdir(here)  # the script works from the repository's root
 
 
 #: The exit code and stderr of evaluating the paper's drilling task without rest

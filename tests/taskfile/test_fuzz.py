@@ -22,12 +22,12 @@ import copy
 import itertools
 import math
 import os
-import signal
+import time
 import types
 import typing
 import warnings
 from collections import Counter
-from contextlib import contextmanager
+from functools import partial
 from pathlib import Path
 
 import pytest
@@ -39,6 +39,7 @@ from pydantic.fields import FieldInfo
 from ergofatigue.errors import TaskFileError
 from ergofatigue.pipeline.evaluate import evaluate
 from ergofatigue.taskfile import Task, load_task, parse_yaml, task_from_data
+from tests.conftest import no_hang
 
 ROOT = Path(__file__).resolve().parents[2]
 SEED_FILES = sorted(
@@ -66,14 +67,23 @@ JARGON = (
 
 OUTCOMES: Counter = Counter()
 #: The last test reads what the others counted in this process: with several test processes,
-#: the whole module runs in one of them, in order.
-pytestmark = pytest.mark.xdist_group("fuzz")
+#: the whole module runs in one of them, in order. Its 1 300 cases take several seconds: slow
+#: (`-m "not slow"` leaves them out locally; the README's command runs them).
+pytestmark = [pytest.mark.xdist_group("fuzz"), pytest.mark.slow]
 
 
-def fuzz_settings(examples: int):
+#: Cases drawn per hypothesis example. Its engine spends about 2 ms on each example on the
+#: reference machine, as much as a case takes on average: five per example halve the module's
+#: time for the same number of cases. The deadline stays per case (:data:`CASE_DEADLINE_S`).
+PER_EXAMPLE = 5
+#: A case slower than this fails (hypothesis's deadline was 1000 ms for a one-case example).
+CASE_DEADLINE_S = 1.0
+
+
+def fuzz_settings(cases: int):
     return settings(
-        max_examples=examples * SCALE,
-        deadline=1000,
+        max_examples=cases * SCALE // PER_EXAMPLE,
+        deadline=None,  # per case: outcome_of
         derandomize=SCALE == 1,
         database=None,
         print_blob=True,
@@ -83,22 +93,6 @@ def fuzz_settings(examples: int):
             HealthCheck.filter_too_much,
         ],
     )
-
-
-@contextmanager
-def no_hang(seconds: float = 10.0):
-    """Raise TimeoutError in the main thread if the block runs longer than ``seconds``."""
-
-    def alarm(signum, frame):
-        raise TimeoutError(f"a fuzz case ran longer than {seconds} s")
-
-    previous = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
 
 
 def check_problems(error: TaskFileError, path: str) -> None:
@@ -125,8 +119,20 @@ def finite_numbers(value, where="result") -> None:
             finite_numbers(item, f"{where}[{index}]")
 
 
+def several(case: st.SearchStrategy) -> st.SearchStrategy[list]:
+    return st.lists(case, min_size=PER_EXAMPLE, max_size=PER_EXAMPLE)
+
+
 def outcome_of(kind: str, run, path: str = "fuzz.yaml") -> None:
-    """Run one case: it must evaluate or raise TaskFileError, nothing else."""
+    """Run one case: it must evaluate or raise TaskFileError, nothing else, within
+    :data:`CASE_DEADLINE_S`."""
+    start = time.perf_counter()
+    _outcome(kind, run, path)
+    elapsed = time.perf_counter() - start
+    assert elapsed < CASE_DEADLINE_S, f"a {kind} case took {elapsed:.2f} s (> {CASE_DEADLINE_S} s)"
+
+
+def _outcome(kind: str, run, path: str) -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # also without pytest's filterwarnings
         with no_hang():
@@ -440,10 +446,10 @@ def mutated_data(draw):
 
 
 @fuzz_settings(600)
-@given(mutated_data())
-def test_mutated_data_evaluates_or_is_a_task_file_error(case):
-    path, data = case  # the seed's path: files it refers to (CSV tables) resolve beside it
-    outcome_of("data", lambda: task_from_data(data, path), path)
+@given(several(mutated_data()))
+def test_mutated_data_evaluates_or_is_a_task_file_error(cases):
+    for path, data in cases:  # the seed's path: files it refers to (CSV tables) resolve beside it
+        outcome_of("data", partial(task_from_data, data, path), path)
 
 
 # ------------------------------------------------------------------ mutations of the YAML text
@@ -540,16 +546,16 @@ def mutated_text(draw):
     return str(path), "".join(lines)
 
 
+def _from_text(text: str, path: str) -> Task:
+    data, key_lines = parse_yaml(text, path)
+    return task_from_data(data, path, key_lines)
+
+
 @fuzz_settings(400)
-@given(mutated_text())
-def test_mutated_yaml_text_evaluates_or_is_a_task_file_error(case):
-    path, text = case
-
-    def run():
-        data, key_lines = parse_yaml(text, path)
-        return task_from_data(data, path, key_lines)
-
-    outcome_of("text", run, path)
+@given(several(mutated_text()))
+def test_mutated_yaml_text_evaluates_or_is_a_task_file_error(cases):
+    for path, text in cases:
+        outcome_of("text", partial(_from_text, text, path), path)
 
 
 # ------------------------------------------------------------------ bytes injected into files
@@ -577,10 +583,11 @@ def fuzz_file(tmp_path_factory):
 
 
 @fuzz_settings(300)
-@given(raw=mutated_bytes())
-def test_injected_bytes_evaluate_or_are_a_task_file_error(fuzz_file, raw):
-    fuzz_file.write_bytes(raw)
-    outcome_of("bytes", lambda: load_task(fuzz_file), str(fuzz_file))
+@given(raws=several(mutated_bytes()))
+def test_injected_bytes_evaluate_or_are_a_task_file_error(fuzz_file, raws):
+    for raw in raws:
+        fuzz_file.write_bytes(raw)
+        outcome_of("bytes", lambda: load_task(fuzz_file), str(fuzz_file))
 
 
 @pytest.fixture(scope="module", autouse=True)

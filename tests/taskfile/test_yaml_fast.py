@@ -15,8 +15,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ergofatigue.errors import TaskFileError
-from ergofatigue.taskfile import yaml_fast
+from ergofatigue.taskfile import parse_yaml, yaml_fast, yaml_loading
 from ergofatigue.taskfile.yaml_loading import load_yaml
+from tests.batched import examples, many
 from tests.conftest import ROOT, TASKS
 
 pytestmark = pytest.mark.skipif(not yaml_fast.AVAILABLE, reason="PyYAML built without libyaml")
@@ -36,11 +37,16 @@ def _lines_by_path(data, key_lines, prefix=()) -> dict:
 def _same_as_the_loader(text: str) -> bool:
     """Assert agreement; return whether the quick builder took the text."""
     try:
-        careful = load_yaml(text, "t.yaml")
-    except TaskFileError:
-        careful = None
+        careful, refusal = load_yaml(text, "t.yaml"), None
+    except TaskFileError as error:
+        careful, refusal = None, str(error)
     try:
         quick = yaml_fast.quick_load(text)
+    except yaml_fast.TooManyValues:  # refused by parse_yaml, in the loader's words
+        with pytest.raises(TaskFileError) as caught:
+            parse_yaml(text, "t.yaml")
+        assert refusal is not None and str(caught.value) == refusal
+        return False
     except yaml_fast.NotPlain:
         return False
     assert careful is not None, "the quick builder accepted a text the loader refuses"
@@ -63,6 +69,33 @@ def test_the_corpus_loads_the_same(path):
     taken = _same_as_the_loader(text)
     if path.is_relative_to(TASKS):
         assert taken, "a shipped task file should take the quick path"
+
+
+@pytest.mark.parametrize("keys", [39, 40])
+def test_values_over_the_limit_are_refused_as_the_loader_refuses_them(monkeypatch, keys):
+    """Keys are not values (the loader counts values only): 39 keys and their values and the
+    root are 40 values, built quickly and alike at a limit of 40; one more key is refused
+    quickly, in the loader's words, without a second reading of the text."""
+    monkeypatch.setattr(yaml_loading, "MAX_VALUES", 40)
+    monkeypatch.setattr(yaml_fast, "MAX_VALUES", 40)
+    text = "".join(f"k{i}: {i}\n" for i in range(keys))
+    assert _same_as_the_loader(text) is (keys == 39)
+    if keys == 40:
+        with pytest.raises(yaml_fast.TooManyValues):
+            yaml_fast.quick_load(text, with_lines=False)
+
+
+def test_a_problem_after_the_value_limit_is_the_one_reported(monkeypatch):
+    """A document the quick builder leaves to the loader further on (here a duplicate key) is
+    still refused for that, as the loader refuses it, not for its size."""
+    monkeypatch.setattr(yaml_loading, "MAX_VALUES", 40)
+    monkeypatch.setattr(yaml_fast, "MAX_VALUES", 40)
+    text = "".join(f"k{i}: {i}\n" for i in range(50)) + "k0: again\n"
+    with pytest.raises(TaskFileError, match="duplicate key") as caught:
+        parse_yaml(text, "t.yaml")
+    with pytest.raises(TaskFileError) as careful:
+        load_yaml(text, "t.yaml")
+    assert str(caught.value) == str(careful.value)
 
 
 SPELLINGS = [
@@ -151,31 +184,39 @@ def documents(draw, depth=0):
     return "\n" + "\n".join(lines)
 
 
-# 400 random documents: ~2 s; each draws keys, nesting, quoting and every scalar spelling the
-# resolvers know, so more examples mostly repeat shapes already seen.
-@settings(max_examples=400, deadline=None)
-@given(documents())
-def test_random_documents_load_the_same(text):
-    _same_as_the_loader(text.lstrip("\n") + "\n")
+# 400 random documents, 20 per hypothesis example (tests/batched.py); each draws keys,
+# nesting, quoting and every scalar spelling the resolvers know, so more examples mostly repeat
+# shapes already seen.
+@settings(max_examples=examples(400), deadline=None)
+@given(many(documents()))
+def test_random_documents_load_the_same(texts):
+    for text in texts:
+        _same_as_the_loader(text.lstrip("\n") + "\n")
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(300), deadline=None)
 @given(
-    st.recursive(
-        st.none()
-        | st.booleans()
-        | st.integers()
-        | st.floats(allow_nan=False)
-        | st.text(max_size=8),
-        lambda inner: (
-            st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=5), inner, max_size=4)
-        ),
-        max_leaves=30,
-    ),
-    st.booleans(),
+    many(
+        st.tuples(
+            st.recursive(
+                st.none()
+                | st.booleans()
+                | st.integers()
+                | st.floats(allow_nan=False)
+                | st.text(max_size=8),
+                lambda inner: (
+                    st.lists(inner, max_size=4)
+                    | st.dictionaries(st.text(max_size=5), inner, max_size=4)
+                ),
+                max_leaves=30,
+            ),
+            st.booleans(),
+        )
+    )
 )
-def test_dumped_documents_take_the_quick_path(data, flow):
+def test_dumped_documents_take_the_quick_path(documents):
     """What PyYAML writes (as editors and scripts do) is plain: the quick builder takes it
     (unless it spells a value the quick builder leaves to the loaders) and agrees."""
-    text = yaml.safe_dump({"root": data}, default_flow_style=flow, allow_unicode=True)
-    _same_as_the_loader(text)
+    for data, flow in documents:
+        text = yaml.safe_dump({"root": data}, default_flow_style=flow, allow_unicode=True)
+        _same_as_the_loader(text)
