@@ -308,7 +308,8 @@ def _boom(*args, **kwargs):
 
 
 def test_an_internal_error_is_one_line_and_exit_code_3(capsys, monkeypatch):
-    monkeypatch.setattr(batch, "evaluate_fields_many", _boom)  # what `evaluate` calls, via the batch
+    # What `evaluate` calls, via the batch.
+    monkeypatch.setattr(batch, "evaluate_fields_many", _boom)
     monkeypatch.setattr(evaluation, "evaluate", _boom)
     code = cli.main(["evaluate", str(VALID / "load-beyond-strength.yaml")])
     err = capsys.readouterr().err
