@@ -9,7 +9,7 @@ that the run cannot end before the signal does. A moment is a share of the repor
 a time: on a loaded machine the same share is the same point of the batch. The shares are
 log-uniform (as many in the first 1 % as in the last 90 %): each run costs its start-up plus
 the work up to its moment, and the first chunks, where the pool forks and the workers start,
-are where interrupts once hung. One run at a time in each of five tests, which the test runner
+are where interrupts once hung. One run at a time in each of ten tests, which the test runner
 spreads over its processes.
 """
 
@@ -36,8 +36,9 @@ INTERRUPTS = 50
 MIXED = (signal.SIGINT, signal.SIGTERM)
 #: The moments: a share of the report written, log-uniform over [FIRST_SHARE, LAST_SHARE].
 FIRST_SHARE, LAST_SHARE = 1e-3, 0.9
-#: The interrupts run in this many tests (each a tenth of the moments, every fifth one).
-BLOCKS = 5
+#: The interrupts run in this many tests (each a tenth of the moments, every tenth one): small
+#: enough for the test runner to share them out evenly between its processes.
+BLOCKS = 10
 OLD = '{"old": "report"}\n'
 ENDS_WITHIN_S = 5.0
 
