@@ -76,3 +76,46 @@ def test_the_fields_come_in_the_models_order():
                 assert list(item) == list(model.model_fields), (fields["path"], where)
                 seen.add(where)
     assert seen == set(models)
+
+
+#: Variants a user writes that the shipped and generated tasks do not: explicit (whole-number)
+#: torques, no required cycles, no criteria, whole-number percentiles, an unjudged action, a
+#: percent-capable criterion.
+VARIANTS = {
+    "explicit torques": """\
+name: explicit torques
+torques_nm: {elbow_flexion: 10, shoulder_flexion: 12}
+strength:
+  elbow_flexion: {mean_nm: 75, sd_nm: 18}
+  shoulder_flexion: {mean_nm: 76, sd_nm: 17}
+cycle: {work_s: 30, rest_s: 10}
+""",
+    "no criteria, whole percentiles": """\
+name: no criteria
+population: {percentiles: [5, 50, 95]}
+torques_nm: {elbow_flexion: 9}
+strength: {elbow_flexion: {mean_nm: 75, sd_nm: 18}}
+cycle: {work_s: 60, rest_s: 60, required_cycles: 500}
+criteria: []
+""",
+    "unjudged action": """\
+name: unjudged
+posture: {shoulder_flexion: 45, elbow_flexion: 80}
+loads: {held_mass_kg: 2}
+strength:
+  shoulder_flexion: {mean_nm: 75.6, sd_nm: 17.5}
+  elbow_flexion: {mean_nm: 75.1, sd_nm: 18.5}
+unevaluated: [shoulder_adduction, shoulder_abduction, humeral_internal_rotation,
+  humeral_external_rotation]
+cycle: {work_s: 20, rest_s: 40}
+criteria:
+  - {percentile: 50, min_margin_nm: 1}
+""",
+}
+
+
+@pytest.mark.parametrize("name", sorted(VARIANTS))
+def test_written_variants_dump_the_same_bytes(tmp_path, name):
+    path = tmp_path / "task.yaml"
+    path.write_text(VARIANTS[name])
+    assert _assert_same_bytes(_loaded([path])) == 1
