@@ -4,8 +4,8 @@ without building the :class:`~ergofatigue.results.evaluation.TaskResult` first.
 Measured need: validating a task's result tree (some 60 rows and members) and dumping the model
 took 0.81 ms of a task's time in `evaluate_many` plus the dump, against 0.63 ms for the fields
 dumped as they are (300 generated tasks, one process, 2026-12-18); a whole task fell from 6.80 M
-to 5.69 M instructions, and a batch that was short of its target of 1 000 tasks/s (724–890 that
-morning) now reaches it (docs/performance.md).
+to 5.69 M instructions, and a batch that was short of its target of 1 000 tasks/s (724–890 earlier
+that day) now reaches it (docs/performance.md).
 
 The bytes are those of :func:`~ergofatigue.results.report.task_report_json` of the validated
 model, because the fields come in the model's order with the types it holds (the pipeline
