@@ -179,6 +179,7 @@ class Outcome:
     def result(self) -> TaskResult | None:
         if self._result is None and self._fields is not None:
             self._result = TaskResult.model_validate(self._fields)
+            self._fields = None  # one tree per task held, not two: the JSON comes from the model
         if self._result is None and self._json is not None:
             self._result = TaskResult.model_validate_json(self._json)
         return self._result
