@@ -63,8 +63,9 @@ def report_bytes(big) -> int:
     are drawn alike), well inside the last tenth that LAST_SHARE leaves."""
     files = sorted(str(p) for p in big.rglob("*.yaml"))
     sample = batch.evaluate_chunk(files[:: len(files) // SAMPLE][:SAMPLE])
-    sizes = [len(outcome.report_json or b"") + 2 for outcome in sample]  # ",\n" between
-    assert all(sizes), "a generated task did not evaluate"
+    reports = [outcome.report_json for outcome in sample]
+    assert len(reports) == SAMPLE and None not in reports, "a generated task did not evaluate"
+    sizes = [len(report) + 2 for report in reports if report is not None]  # ",\n" between
     return round(sum(sizes) / len(sizes) * len(files))
 
 

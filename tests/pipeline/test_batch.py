@@ -10,7 +10,9 @@ from pathlib import Path
 
 import pytest
 
+from bench.bench_batch import generate
 from ergofatigue.errors import TaskFileError
+from ergofatigue.pipeline import batch
 from ergofatigue.results.report import Report
 from tests.conftest import TASKS, only_unmet_criteria
 
@@ -162,7 +164,6 @@ def test_the_streamed_json_report_is_pydantics_dump(tmp_path, names):
 def test_several_processes_give_the_outcomes_of_one(tmp_path, monkeypatch):
     """--jobs N splits the files into chunks evaluated in worker processes; small chunks force
     several of them here, and the results (sent back as JSON text) must equal one process's."""
-    from ergofatigue.pipeline import batch
 
     for i in range(7):
         _folder(tmp_path, **{f"t{i}.yaml": PASSING.replace("3.5 kg half-drill", f"variant {i}")})
@@ -394,3 +395,15 @@ def test_an_unreadable_file_on_the_command_line_spares_the_others(cli, tmp_path,
     assert [(Path(e["path"]).name, e["reason"]) for e in errors] == [
         ("secret.yaml", "cannot read the file: Permission denied")
     ]
+
+
+def test_a_batch_of_several_chunks_per_worker_is_whole_and_the_same_with_two_jobs(cli, tmp_path):
+    """Enough files for several chunks in each of two workers (batch.CHUNK each): every task
+    is in the report, in order, and the report is that of one process."""
+    count = 5 * batch.CHUNK + 3
+    generate(tmp_path, count, seed=4)
+    one = cli("evaluate", tmp_path, "--format", "json", "--jobs", "1")
+    two = cli("evaluate", tmp_path, "--format", "json", "--jobs", "2")
+    assert one.returncode == two.returncode and one.stdout == two.stdout
+    paths = [task["path"] for task in json.loads(two.stdout)["tasks"]]
+    assert paths == sorted(str(p) for p in tmp_path.rglob("*.yaml"))
