@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
@@ -352,6 +352,7 @@ def test_random_steady_state_and_trace_against_brute_force(drawn, mode):
 @settings(max_examples=examples(200), deadline=None)
 @given(cases(st.floats(1.0, 300.0), st.floats(0.0, 300.0), st.floats(0.3, 1.2), strengths), modes)
 def test_random_first_failure_against_brute_force(drawn, mode):
+    compared = 0
     for work, rest, fraction, strength in zip(*drawn, strict=True):
         load = fraction * strength
         cycle, time_s = schedule.first_failure(work, rest, load, strength, mode=mode)
@@ -365,6 +366,8 @@ def test_random_first_failure_against_brute_force(drawn, mode):
         assert cycle == b_cycle
         if math.isfinite(b_cycle):
             assert time_s == pytest.approx(b_time, rel=1e-12, abs=1e-12)
+        compared += 1
+    assume(compared > 0)  # an example of skipped cases only is hypothesis's to discard
 
 
 @st.composite
@@ -399,6 +402,7 @@ def test_random_min_rest_orbit_against_brute_force(drawn_and_mode):
 @settings(max_examples=examples(200), deadline=None)
 @given(cases(rests, load_fractions, strengths), modes)
 def test_random_max_work_orbit_against_brute_force(drawn, mode):
+    compared = 0
     for rest, fraction, strength in zip(*drawn, strict=True):
         load = fraction * strength
         max_work = float(schedule.max_work_s(rest, load, strength, mode=mode))
@@ -407,6 +411,8 @@ def test_random_max_work_orbit_against_brute_force(drawn, mode):
         rest_end = strength + (load - strength) * math.exp(-R_S * rest)
         _, ends = brute_force(max_work, rest, load, strength, 1, mode, start=rest_end)
         assert ends[0] == pytest.approx(load, rel=1e-11)
+        compared += 1
+    assume(compared > 0)  # an example of skipped cases only is hypothesis's to discard
 
 
 # ------------------------------------------------------------------------------------------

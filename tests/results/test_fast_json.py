@@ -24,7 +24,7 @@ def _loaded(paths: list[Path]) -> list:
         try:
             loaded.append((load_task(path), str(path)))
         except TaskFileError:
-            pass  # tasks/ also holds files that show an error on purpose
+            pass  # a generated or written variant the schema refuses: counted by the callers
     return loaded
 
 
@@ -40,8 +40,10 @@ def _assert_same_bytes(loaded: list) -> int:
 
 
 def test_every_shipped_task_dumps_the_same_bytes():
-    loaded = _loaded(sorted(TASKS.rglob("*.yaml")))
-    assert _assert_same_bytes(loaded) >= 10
+    paths = sorted(TASKS.rglob("*.yaml"))
+    loaded = _loaded(paths)
+    assert len(loaded) == len(paths) >= 20  # every shipped task is valid
+    assert _assert_same_bytes(loaded) == len(loaded)
 
 
 @pytest.mark.parametrize("seed", [1, 2])
@@ -79,8 +81,8 @@ def test_the_fields_come_in_the_models_order():
 
 
 #: Variants a user writes that the shipped and generated tasks do not: explicit (whole-number)
-#: torques, no required cycles, no criteria, whole-number percentiles, an unjudged action, a
-#: percent-capable criterion.
+#: torques, no required cycles, no criteria, whole-number percentiles, unjudged actions (the
+#: shipped drilling-3.5kg-capability.yaml has a percent-capable criterion).
 VARIANTS = {
     "explicit torques": """\
 name: explicit torques
