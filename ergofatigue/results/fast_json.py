@@ -1,9 +1,10 @@
 """The batch's fast path to a task's JSON: its plain fields dumped by ``pydantic_core.to_json``,
 without building the :class:`~ergofatigue.results.evaluation.TaskResult` first.
 
-Measured need: validating a task's result tree (some 60 rows and members) and dumping the model
-took 0.81 ms of a task's time in `evaluate_many` plus the dump, against 0.63 ms for the fields
-dumped as they are (300 generated tasks, one process, 2026-12-18); a whole task fell from 6.80 M
+Measured need: evaluating a task and dumping its validated result (some 60 rows and members)
+took 0.81 ms, evaluating it and dumping its fields as they are 0.63 ms (300 generated tasks in
+`evaluate_many`, one process, best of five, 2026-12-18, with another job on the machine; a
+second measurement gave 0.23 against 0.10 ms for the dumps alone); a whole task fell from 6.80 M
 to 5.69 M instructions, and a batch that was short of its target of 1 000 tasks/s (724–890 earlier
 that day) now reaches it (docs/performance.md).
 
