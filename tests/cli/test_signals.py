@@ -65,7 +65,7 @@ def report_bytes(big) -> int:
     sample = batch.evaluate_chunk(files[:: len(files) // SAMPLE][:SAMPLE])
     reports = [outcome.report_json for outcome in sample]
     assert len(reports) == SAMPLE and None not in reports, "a generated task did not evaluate"
-    sizes = [len(report) + 2 for report in reports if report is not None]  # ",\n" between
+    sizes = [len(report) + 2 for report in reports]  # ",\n" between
     return round(sum(sizes) / len(sizes) * len(files))
 
 
