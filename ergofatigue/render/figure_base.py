@@ -82,7 +82,10 @@ def check_request(plot_path: Path | None, data_path: Path | None) -> bool:
 
 
 def render(figure: Figure, fmt: PlotFormat) -> bytes:
-    """The figure as PNG, SVG or PDF bytes; the same figure gives the same bytes."""
+    """The figure as PNG, SVG or PDF bytes. Figures built from the same inputs give the same
+    bytes, each rendered once: constrained layout runs again on every render, from where the
+    last one left the axes, so a second render of one figure can place them a fraction of a
+    point apart."""
     import matplotlib  # optional dependency: only when plotting
 
     # No creation date in SVG and PDF, fixed SVG element ids: reproducible files.

@@ -434,11 +434,13 @@ def _strength_figure(tmp_path):
     return plot.strength_figure(figures.surface_curves(load_task(surface_task), result), result)
 
 
-#: Each kind of figure, from the module's fixtures (``get``) or built here.
+#: Each kind of figure, built afresh from the module's data fixtures (``get``) or here.
 FIGURES = {
-    "evaluate": lambda get, tmp_path: get("evaluation_fig"),
-    "schedule": lambda get, tmp_path: get("schedule_fig"),
-    "grid": lambda get, tmp_path: get("grid_fig"),
+    "evaluate": lambda get, tmp_path: plot.evaluation_figure(get("evaluation")),
+    "schedule": lambda get, tmp_path: plot.schedule_figure(get("schedule_30_30")),
+    "grid": lambda get, tmp_path: plot.duty_grid_figure(
+        get("grid"), figures.duty_member(get("task"), get("grid"))
+    ),
     "optimize": lambda get, tmp_path: plot.optimize_figure(get("optimized")),
     "strength": lambda get, tmp_path: _strength_figure(tmp_path),
 }
@@ -450,7 +452,7 @@ FIGURES = {
 @pytest.mark.parametrize("name", list(FIGURES))
 def test_every_kind_renders_to_png_and_svg(name, request, tmp_path):
     figure = FIGURES[name](request.getfixturevalue, tmp_path)
-    for fmt in ("png", "svg"):
+    for fmt in ("svg", "png"):  # SVG first: the figure's first render, compared below
         path = tmp_path / f"{name}.{fmt}"
         plot.write_outputs(figure, path, None)
         data = path.read_bytes()
@@ -467,11 +469,10 @@ def test_every_kind_renders_to_png_and_svg(name, request, tmp_path):
         else:
             assert ET.fromstring(data).tag == "{http://www.w3.org/2000/svg}svg"
     assert list(tmp_path.glob(".*.tmp")) == []  # written atomically: no temporary left over
-    if name == "grid":
-        # Reproducible: no date in the file, fixed SVG ids; equal figures give equal bytes.
-        grid, task = request.getfixturevalue("grid"), request.getfixturevalue("task")
-        again = plot.duty_grid_figure(grid, figures.duty_member(task, grid))
-        assert plot.render(again, "svg") == (tmp_path / "grid.svg").read_bytes()
+    # Reproducible: no date in the file, fixed SVG ids; a figure built again from the same
+    # inputs gives the same bytes (each figure rendered once, as the command line does).
+    again = FIGURES[name](request.getfixturevalue, tmp_path)
+    assert plot.render(again, "svg") == (tmp_path / f"{name}.svg").read_bytes(), name
 
 
 def test_plot_data_rows_are_the_plotted_lines(schedule_fig):
