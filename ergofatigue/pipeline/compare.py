@@ -148,7 +148,8 @@ def schedule_estimate(
         fit = ma_fit(name, region)
         if fit is None:  # pragma: no cover - every registered curve has ≥ 3 valid points
             return _not_applicable(name, basis, "no fit")
-        k_used, fit_ratio = fit.k_per_min, bounded(float(fit.ratio(f)))
+        k_used, ratio = fit.k_per_min, float(fit.ratio(f))
+        fit_ratio = ratio if math.isfinite(ratio) else None  # at f = 1 Ma's endurance is 0
         notes.append(f"Ma with fitted k = {k_used:.3g}/min, not counted")
         if fit_ratio is not None:
             notes.append(f"curve / fitted Ma = {fit_ratio:.2f} here")

@@ -3,6 +3,7 @@ shown with their fit error and never counted; plain 3CC is not counted under res
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from ergofatigue.model import endurance as models
@@ -39,6 +40,20 @@ def test_the_fitted_curves_stand_in_poorly_as_the_issue_measures(name, points):
     for load, ratio in points.items():
         assert float(fit.ratio(load)) == pytest.approx(ratio, abs=0.005)
     assert min(fit.ratios) < 0.7 and max(fit.ratios) > 3.0
+
+
+def test_at_full_strength_a_stand_in_has_no_ratio_and_no_warning():
+    """f = 1 (a load the command line accepts): Ma's endurance is 0, the fitted curve's is not.
+    The ratio is unbounded, shown as none, and numpy's division warning is not printed (the
+    suite turns warnings into errors)."""
+    fit = models.fit_ma_k("frey_law_avin", "shoulder")
+    assert float(fit.ratio(1.0)) == float("inf")
+    assert np.isnan(fit.ratio(0.0))  # both unbounded: no ratio
+    comparison = compare.compare_loads([1.0], "shoulder_flexion", work_s=30.0, rest_s=30.0)
+    (row,) = comparison.schedule
+    fitted = [e for e in row.estimates if e.basis == "ma_fitted_k" and e.applicable]
+    assert fitted and all(e.fit_ratio is None for e in fitted)
+    assert all("curve / fitted Ma" not in e.note for e in fitted)
 
 
 def test_fitted_k_stand_ins_are_shown_and_never_counted(with_rest, without_rest):

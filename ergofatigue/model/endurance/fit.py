@@ -30,10 +30,13 @@ class MaFit:
     ratios: tuple[float, ...] = ()  # ET_model / MET_Ma at each load (1: the fit is exact)
 
     def ratio(self, relative_load) -> np.ndarray:
-        """ET_model / MET_Ma(k_fit) at ``relative_load``: how far the stand-in is off there."""
+        """ET_model / MET_Ma(k_fit) at ``relative_load``: how far the stand-in is off there.
+        inf where Ma's endurance is 0 (f ≥ 1) and the model's is not; nan where there is no
+        ratio (both unbounded at f = 0, or both 0)."""
         f = np.asarray(relative_load, dtype=float)
         model = endurance_time_s(self.model, f, self.region)
-        return model / ma_endurance_time_s(f, k_per_min=self.k_per_min)
+        with np.errstate(divide="ignore", invalid="ignore"):  # the inf and nan promised above
+            return model / ma_endurance_time_s(f, k_per_min=self.k_per_min)
 
 
 def fit_ma_k(name: str, joint: str, *, grid=FIT_GRID) -> MaFit | None:
