@@ -30,6 +30,8 @@ from tests.conftest import ROOT, TASKS
 
 DATA_MODULES = (
     "model.fatigue",
+    "model.schedule",
+    "model.smoothing",
     "model.endurance",
     "model.capability",
     "model.posture",
@@ -44,6 +46,8 @@ NOT_DATA = {
     "model.fatigue.SECONDS_PER_MINUTE": "a unit conversion",
     "model.endurance.FIT_GRID": "the loads of the fit: a numerical choice",
     "model.capability.QUADRATURE_NODES": "a numerical setting",
+    "model.smoothing.SMOOTHING_ORDER": "a setting of the derivative filter (its pass band: module)",
+    "model.smoothing.SMOOTHING_WINDOW_S": "a setting of the derivative filter (its pass band)",
     "body.joints.ANATOMICAL_SIGN": "a sign convention (which direction is positive)",
     "body.joints.UNLOADED_NM": "a numerical threshold: smaller torques count as no load",
     "body.arm.ANATOMICAL_SIGN": "the same sign convention as an array",
@@ -157,6 +161,8 @@ def test_the_known_cases_are_labelled_honestly():
     controller = rows["model.endurance.THREE_COMPARTMENT_LD_PER_S"]
     assert "~550-1100x faster than F but ~6 000-10 600x faster than R" in controller.note
     assert rows["model.posture.PENALTY_OFFSET.bounded"].status == "assumption"
+    margin = rows["model.schedule.DEFAULT_MIN_MARGIN_FRACTION"]
+    assert margin.status == "assumption" and "no published limit" in margin.how_read
 
 
 def test_the_example_tasks_sex_ratios_have_rows_and_give_its_strengths():
