@@ -201,8 +201,9 @@ def _solve(margin: Callable, start, low_power: int, high_power: int):
     a = np.log2(np.take_along_axis(ladder, upper - 1, axis=-1)[..., 0])
     ga = np.take_along_axis(values, upper - 1, axis=-1)[..., 0]
     side = np.zeros(a.shape)  # which end moved last: −1 a, +1 b (Illinois halves the other)
-    # Converged also when the margin is rounding noise against the bracket's first margins.
-    noise = _MARGIN_NOISE * (np.abs(ga) + np.abs(gb))
+    # Converged also when the margin is rounding noise against the bracket's first margins
+    # (their finite ones: an unbounded endurance above the root would make any margin "noise").
+    noise = _MARGIN_NOISE * sum(np.where(np.isfinite(g), np.abs(g), 0.0) for g in (ga, gb))
     # A root on the lower rung itself (e.g. k = 0: capable from S = L on, to rounding).
     at_rung = (state == 0) & (np.abs(ga) <= noise)
     b = np.where(at_rung, a, b)

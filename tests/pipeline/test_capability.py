@@ -147,6 +147,27 @@ def test_cycles_boundary_is_where_first_failure_passes_the_required_cycles(rest_
         assert above > 40 and below <= 40
 
 
+@pytest.mark.parametrize("method", ["closed_form", "root_finding"])
+def test_combined_mode_endurance_boundary_where_endurance_becomes_unbounded_above_it(method):
+    """In combined mode endurance is unbounded once R·S/(k·L/S + R) ≥ L, so the margin above
+    the root can be +inf: the boundary is still where endurance reaches N·T_w (brentq on
+    fatigue.endurance_time_s), not the load. It was the load: 99.6 % capable for 98.8 %."""
+    job = Job(30.0, 0.0, 100, "combined")
+    load = np.array([20.0, 9.67, 26.87])
+    boundary = strength_boundary_nm("endurance", job, load, 1.0, method=method)
+    for s_star, L in zip(boundary, load, strict=True):
+
+        def margin(s, L=L):
+            endurance = float(fatigue.endurance_time_s(L, s, mode="combined"))
+            return min(endurance, 1e12) - job.continuous_s  # brentq needs finite values
+
+        assert s_star == pytest.approx(_brentq_boundary(margin, L), rel=1e-10)
+        assert s_star > 1.2 * L
+    # The same question as the cycles verdict without rest.
+    cycles = strength_boundary_nm("cycles", job, load, 1.0, method=method)
+    np.testing.assert_allclose(boundary, cycles, rtol=1e-10)
+
+
 @pytest.mark.parametrize("verdict", VERDICTS)
 @pytest.mark.parametrize("rest_s", [0.0, 45.0])
 @pytest.mark.parametrize("mode", ["switch", "combined"])
