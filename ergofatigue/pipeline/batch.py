@@ -308,7 +308,10 @@ def _signals_blocked() -> Iterator[None]:
 
 def _chunk_outcomes(chunks: list[list[str]], jobs: int) -> Iterator[list[Outcome]]:
     if jobs <= 1 or len(chunks) < 2:
-        yield from map(evaluate_chunk, chunks)
+        # Not `yield from map(...)`: a StopIteration escaping evaluate_chunk (a bug) would end
+        # map() and with it the batch, in silence; here it is an internal error (PEP 479).
+        for chunk in chunks:
+            yield evaluate_chunk(chunk)
         return
     from concurrent.futures import (
         ProcessPoolExecutor,

@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from ergofatigue.errors import Problem, TaskFileError
 from ergofatigue.taskfile.schema import Criterion, Population, Task
+from ergofatigue.taskfile.wording import problems_of
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -90,9 +91,18 @@ def with_strength_set(data: Any, found: tuple[ProjectConfig, str] | None) -> tup
 
 
 def with_project_defaults(
-    task: Task, found: tuple[ProjectConfig, str] | None, strength_from_project: bool = False
+    task: Task,
+    found: tuple[ProjectConfig, str] | None,
+    strength_from_project: bool = False,
+    path: str = "<task>",
 ) -> Task:
-    """The task with the fields it leaves out filled from its project's config, if any."""
+    """The task with the fields it leaves out filled from its project's config, if any.
+
+    The filled task is validated again, so that the checks across fields hold for the
+    project's criteria as for the task's own (a criterion for a sex the task has no strengths
+    for, ``complete_required_cycles`` without ``cycle.required_cycles``): a problem names the
+    task file and the config the field came from (:class:`TaskFileError`).
+    """
     if found is None:
         return task
     config, where = found
@@ -105,6 +115,17 @@ def with_project_defaults(
         update["population"] = config.population
     if not update:
         return task
-    defaulted = task.model_copy(update=update)
+    # The task's own fields as validated (nested models are taken as they are) and the
+    # project's: Task's validators run on the combination.
+    data = {**{name: getattr(task, name) for name in task.model_fields_set}, **update}
+    try:
+        defaulted = Task.model_validate(data)
+    except ValidationError as error:
+        raise TaskFileError(
+            [
+                Problem(p.path, p.field, f"{p.reason} ({p.field.split('.')[0]} from {where})")
+                for p in problems_of(path, data, {}, error)
+            ]
+        ) from None
     defaulted.project_defaults.update({**task.project_defaults, **dict.fromkeys(update, where)})
     return defaulted

@@ -85,7 +85,7 @@ def load_task(path: str | Path) -> Task:
     text = read_text(path)
     found = project_config(Path(os.path.realpath(path)).parent)
     task, strength_from_project = _load_task_file(path, text, found)
-    return with_project_defaults(task, found, strength_from_project)
+    return with_project_defaults(task, found, strength_from_project, str(path))
 
 
 def _load_task_file(path: Path, text: str, found) -> tuple[Task, bool]:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import textwrap
 
+import pytest
+
 from tests.conftest import ROOT, run_main
 
 DRILLING = (ROOT / "tasks" / "drilling-3.5kg.yaml").read_text()
@@ -108,6 +110,69 @@ def test_a_bad_project_config_is_bad_input_naming_the_config(tmp_path):
     _, stderr, code = run_main(["evaluate", str(task)])
     assert code == 2
     assert f"{tmp_path / 'ergofatigue.toml'}: criteria.0.sustainabl:" in stderr.decode()
+
+
+@pytest.mark.parametrize(
+    ("toml", "yaml", "reason"),
+    [
+        (
+            'criteria = [{min_percent_capable = 50, sex = "female"}]',
+            "criteria: [{min_percent_capable: 50, sex: female}]",
+            "criterion 1 asks for females, but the task has strengths for male only",
+        ),
+        (
+            "criteria = [{percentile = 5, complete_required_cycles = true}]",
+            "criteria: [{percentile: 5, complete_required_cycles: true}]",
+            "criterion 1 has complete_required_cycles, which needs cycle.required_cycles",
+        ),
+    ],
+)
+def test_a_project_s_criteria_are_checked_against_the_task_as_its_own_are(
+    tmp_path, toml, yaml, reason
+):
+    """A project's criteria the task cannot be judged by are bad input, as the same criteria
+    in the task are: they emptied a whole batch with exit 0 (the first), or dropped the check
+    in silence (the second)."""
+    lacking_text = DRILLING.replace(", required_cycles: 2000}", "}")
+    assert lacking_text != DRILLING
+    own = tmp_path / "own.yaml"  # outside the project: its own criteria
+    own.write_text(lacking_text + yaml + "\n")
+    _, stderr, code = run_main(["validate", str(own)])
+    assert code == 2 and f"{own}:" in stderr.decode() and reason in stderr.decode()
+
+    project = tmp_path / "project"
+    project.mkdir()
+    config = project / "ergofatigue.toml"
+    config.write_text(toml + "\n")
+    lacking = project / "b.yaml"
+    lacking.write_text(lacking_text)
+    failing = project / "a.yaml"
+    failing.write_text(DRILLING + "criteria:\n  - {percentile: 5, sustainable: true}\n")
+    for command in ("evaluate", "validate"):
+        _, stderr, code = run_main([command, str(lacking)])
+        assert code == 2, (command, stderr)
+        assert f"{lacking}: criteria: {reason}" in stderr.decode()
+        assert f"(criteria from {config})" in stderr.decode()
+    # In a folder, the other task is still evaluated and reported.
+    report, _, code = _evaluate(project)
+    assert code == 2
+    assert [t["path"] for t in report["tasks"]] == [str(failing)]
+    assert {e["path"] for e in report["errors"]} == {str(lacking)}
+
+
+def test_a_stop_iteration_in_a_chunk_is_an_internal_error_not_the_end_of_the_batch(
+    monkeypatch,
+):
+    """map() would take a StopIteration raised inside evaluate_chunk for its own end, and the
+    batch would end early in silence."""
+    from ergofatigue.pipeline import batch
+
+    def broken(chunk):
+        raise StopIteration
+
+    monkeypatch.setattr(batch, "evaluate_chunk", broken)
+    with pytest.raises(RuntimeError):
+        list(batch._chunk_outcomes([["a.yaml"], ["b.yaml"]], jobs=1))
 
 
 def test_a_loaded_action_without_strength_is_an_error(tmp_path):
