@@ -10,11 +10,10 @@ from ergofatigue.cli.options import (
     TaskArgument,
     WorkOption,
 )
-from ergofatigue.cli.output import check_outputs, emit, output_format
+from ergofatigue.cli.output import check_outputs, emit, load_for_outputs, output_format
 from ergofatigue.cli.values import check_cycles, check_seconds
 from ergofatigue.pipeline import capability as population
 from ergofatigue.render import capability as capability_tables
-from ergofatigue.taskfile import load_task
 
 
 def capability(
@@ -41,7 +40,11 @@ def capability(
     check_seconds(rest, "--rest", "rest_s")
     check_cycles(cycles, "--cycles")
     result = population.evaluate_capability(
-        load_task(task_path), str(task_path), work_s=work, rest_s=rest, required_cycles=cycles
+        load_for_outputs(task_path, output=output),
+        str(task_path),
+        work_s=work,
+        rest_s=rest,
+        required_cycles=cycles,
     )
     emit(
         fmt,

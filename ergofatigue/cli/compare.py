@@ -13,13 +13,12 @@ from ergofatigue.cli.options import (
     TaskOption,
     WorkOption,
 )
-from ergofatigue.cli.output import check_outputs, emit, output_format
+from ergofatigue.cli.output import check_outputs, emit, load_for_outputs, output_format
 from ergofatigue.cli.values import check_seconds, parse_relative_loads, task_or_built_in
 from ergofatigue.errors import ErgofatigueError
 from ergofatigue.model.endurance import MODEL_NAMES
 from ergofatigue.pipeline import compare as comparison
 from ergofatigue.render import comparison as comparison_tables
-from ergofatigue.taskfile import load_task
 
 
 def compare(
@@ -53,7 +52,7 @@ def compare(
     else:
         path, label = task_or_built_in(task_path)
         result = comparison.compare_task(
-            load_task(path), label, work_s=work, rest_s=rest, reference=model
+            load_for_outputs(path, output=output), label, work_s=work, rest_s=rest, reference=model
         )
     emit(
         fmt,

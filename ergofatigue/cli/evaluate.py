@@ -4,7 +4,7 @@ criteria or only read."""
 from __future__ import annotations
 
 import sys
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 import typer
@@ -26,6 +26,7 @@ from ergofatigue.cli.output import (
     EXIT_OK,
     Format,
     ReaderLeft,
+    check_not_read,
     check_outputs,
     check_plot,
     emit,
@@ -73,15 +74,21 @@ def evaluate(
     streaming = fmt is Format.json and not plotting
     # A bar on the terminal that also shows the JSON being written would garble it.
     bar = ProgressBar(enabled=not (streaming and output is None and sys.stdout.isatty()))
+    targets = dict(output=output, junit=junit, plot=plot, plot_data=plot_data, trace=trace)
+
+    def refuse_replacing_what_was_read() -> None:
+        check_not_read((r for c in checked for r in c.reads), **targets)
+
     with bar:
         outcomes = _keeping_checked(
             batch.iter_outcomes(paths, jobs=jobs or batch.default_jobs(), progress=bar), checked
         )
         if streaming:
             # Written task by task: a large library's report is never held in memory whole.
-            _stream_json(outcomes, checked, output)
+            _stream_json(outcomes, checked, output, refuse_replacing_what_was_read)
         else:
             outcomes = list(outcomes)
+    refuse_replacing_what_was_read()  # before any other output is written
     # The problems after the files are read (and a streamed report is whole): stdout and
     # stderr logged together still hold the report in one piece.
     print_problems(p for c in checked for p in c.problems)
@@ -142,8 +149,14 @@ class _TextSink:
 
 
 def _stream_json(
-    outcomes: Iterable[batch.Outcome], checked: list[batch.Checked], output: Path | None
+    outcomes: Iterable[batch.Outcome],
+    checked: list[batch.Checked],
+    output: Path | None,
+    before_commit: Callable[[], None],
 ) -> None:
+    """The JSON report, task by task, to ``output`` or stdout; ``before_commit`` runs once
+    every task is read, before the report replaces ``output`` (it may refuse, by raising)."""
+
     def write(stream) -> None:
         jsons = (o.report_json for o in outcomes if o.report_json is not None)
         write_report_json(
@@ -167,6 +180,7 @@ def _stream_json(
     else:
         with open_atomic(output, binary=True) as stream:
             write(stream)
+            before_commit()
 
 
 def _emit_evaluation(

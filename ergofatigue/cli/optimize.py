@@ -13,13 +13,19 @@ from ergofatigue.cli.options import (
     TaskArgument,
     WeightsOption,
 )
-from ergofatigue.cli.output import check_outputs, check_plot, emit, output_format, write_plot
+from ergofatigue.cli.output import (
+    check_outputs,
+    check_plot,
+    emit,
+    load_for_outputs,
+    output_format,
+    write_plot,
+)
 from ergofatigue.cli.values import check_percentile, parse_weights
 from ergofatigue.errors import ErgofatigueError
 from ergofatigue.pipeline import optimize as posture
 from ergofatigue.render import plots
 from ergofatigue.render import posture as posture_tables
-from ergofatigue.taskfile import load_task
 
 
 def optimize(
@@ -50,7 +56,7 @@ def optimize(
         )
     chosen = None if weights is None else parse_weights(weights)
     result = posture.optimize_task(
-        load_task(task_path),
+        load_for_outputs(task_path, output=output, plot=plot, plot_data=plot_data),
         str(task_path),
         weights=chosen,
         percentile=percentile,

@@ -16,6 +16,7 @@ from ergofatigue.errors import ErgofatigueError, Problem
 from ergofatigue.iotools.atomic import check_target, write_atomic
 from ergofatigue.pipeline.batch import TASK_SUFFIXES, is_folder
 from ergofatigue.render import plots, tables, terminal
+from ergofatigue.taskfile import Task, files_read, load_task
 
 EXIT_OK, EXIT_CRITERIA, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 #: Ctrl-C, as shells report it (128 + SIGINT).
@@ -78,6 +79,28 @@ def check_outputs(inputs: Iterable[Path], **targets: Path | None) -> None:
             raise ErgofatigueError(
                 f"{flag} {path}: is one of the task files read; the report would replace it"
             )
+
+
+def check_not_read(reads: Iterable[str], **targets: Path | None) -> None:
+    """Refuse output files that are one of the files the tasks read (``reads``: real paths
+    from :func:`~ergofatigue.taskfile.files_read`: a recording, a strength table, a project
+    config), before the output replaces it."""
+    read = set(reads)
+    for option, path in targets.items():
+        if path is not None and os.path.realpath(path) in read:
+            flag = "--" + option.replace("_", "-")
+            raise ErgofatigueError(
+                f"{flag} {path}: is one of the files the tasks read (a recording, a strength "
+                "table or a project config); the output would replace it"
+            )
+
+
+def load_for_outputs(path: Path, **targets: Path | None) -> Task:
+    """:func:`~ergofatigue.taskfile.load_task`, refusing outputs that would replace a file
+    the task reads (:func:`check_not_read`)."""
+    task = load_task(path)
+    check_not_read(files_read(task, path), **targets)
+    return task
 
 
 def check_plot(plot: Path | None, plot_data: Path | None) -> bool:

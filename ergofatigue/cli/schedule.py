@@ -22,6 +22,7 @@ from ergofatigue.cli.output import (
     check_outputs,
     check_plot,
     emit,
+    load_for_outputs,
     output_format,
     write_plot,
 )
@@ -38,7 +39,7 @@ from ergofatigue.pipeline import figures
 from ergofatigue.pipeline.schedule import duty_cycle_grid, schedule_task
 from ergofatigue.render import plots
 from ergofatigue.render import schedule as schedule_tables
-from ergofatigue.taskfile import Task, load_task
+from ergofatigue.taskfile import Task
 
 #: Most schedules in one grid: every cell is computed for every joint (memory).
 _MAX_GRID = 250_000
@@ -70,7 +71,9 @@ def schedule(
     if recovery_mode not in (None, "switch", "combined"):
         raise ErgofatigueError(f"--recovery-mode: {recovery_mode!r} is not switch or combined")
     path, label = task_or_built_in(task_path)
-    task = _with_recovery_mode(load_task(path), recovery_mode)
+    task = _with_recovery_mode(
+        load_for_outputs(path, output=output, plot=plot, plot_data=plot_data), recovery_mode
+    )
     works, rests, shift_s = _cycle_times(task, work, rest, shift)
     margin_fraction, margin_nm = parse_margin(min_margin)
     if models not in ("ma", "all"):

@@ -25,7 +25,7 @@ from ergofatigue.pipeline.members import task_population
 from ergofatigue.results.evaluation import TaskResult
 from ergofatigue.results.fast_json import fields_report_json
 from ergofatigue.results.report import ProblemRecord, Report, task_report_json
-from ergofatigue.taskfile import load_task, located
+from ergofatigue.taskfile import files_read, load_task, located
 
 TASK_SUFFIXES = (".yaml", ".yml")
 
@@ -138,6 +138,7 @@ class Checked:
     problems: tuple[Problem, ...]  # why the file could not be evaluated
     policy: str = ""  # which acceptance policy judged it (TaskResult.criteria_policy)
     unevaluated: tuple[str, ...] = ()  # loaded actions left unjudged on purpose, with torques
+    reads: tuple[str, ...] = ()  # real paths of the files its evaluation read (files_read)
 
 
 class Outcome:
@@ -164,15 +165,18 @@ class Outcome:
         self.checked, self._result, self._json, self._fields = checked, result, report_json, fields
 
     @classmethod
-    def of(cls, path: str, found: dict | list[Problem]) -> Outcome:
-        """The outcome of a file: its problems, or its result's fields (not yet validated)."""
+    def of(cls, path: str, found: dict | list[Problem], reads: tuple[str, ...] = ()) -> Outcome:
+        """The outcome of a file: its problems, or its result's fields (not yet validated),
+        and the files its evaluation read."""
         if isinstance(found, list):
-            return cls(Checked(path, "", (), tuple(found)))
+            return cls(Checked(path, "", (), tuple(found), reads=reads))
         unmet = tuple(c.message for c in found["criteria"] if not c.met)
         unevaluated = tuple(
             f"{u['action']} ({u['torque_nm']:.4g} N·m)" for u in found["unevaluated"]
         )
-        checked = Checked(path, found["name"], unmet, (), found["criteria_policy"], unevaluated)
+        checked = Checked(
+            path, found["name"], unmet, (), found["criteria_policy"], unevaluated, reads
+        )
         return cls(checked, fields=found)
 
     @property
@@ -201,17 +205,21 @@ def evaluate_chunk(files: Sequence[str | Path]) -> list[Outcome]:
     """Load several files, then evaluate the valid ones together (one vectorised pass)."""
     paths = [str(path) for path in files]
     outcomes: list[dict | list[Problem]] = []
+    reads: list[tuple[str, ...]] = []
     loaded, slots = [], []
     for path in paths:
         try:
-            loaded.append((load_task(path), path))
+            task = load_task(path)
+            loaded.append((task, path))
             slots.append(len(outcomes))
             outcomes.append([])
+            reads.append(files_read(task, path))
         except TaskFileError as error:
             outcomes.append(error.problems)
+            reads.append(())
     for slot, result in zip(slots, evaluate_fields_many(loaded), strict=True):
         outcomes[slot] = located(result.problems) if isinstance(result, TaskFileError) else result
-    return [Outcome.of(path, outcome) for path, outcome in zip(paths, outcomes, strict=True)]
+    return [Outcome.of(*each) for each in zip(paths, outcomes, reads, strict=True)]
 
 
 def task_problems(path: str | Path) -> list[Problem]:

@@ -10,7 +10,7 @@
 - :mod:`~ergofatigue.taskfile.load`: :func:`load_task`, :func:`task_from_data`, :func:`parse_yaml`
 """
 
-from ergofatigue.taskfile.load import load_task, located, parse_yaml, task_from_data
+from ergofatigue.taskfile.load import files_read, load_task, located, parse_yaml, task_from_data
 from ergofatigue.taskfile.schema import (
     Capability,
     Criterion,
@@ -58,6 +58,7 @@ __all__ = [
     "Task",
     "Tool",
     "Worker",
+    "files_read",
     "load_task",
     "located",
     "parse_yaml",

@@ -68,7 +68,8 @@ def surface_at_posture(
     return float(mean), float(sd), grid, angles
 
 
-def _strength_entries(task: Task) -> list[tuple[Location, Strength]]:
+def strength_entries(task: Task) -> list[tuple[Location, Strength]]:
+    """Every strength of the task, with its place: ``strength`` and ``capability.strength_by_sex``."""
     entries: list[tuple[Location, Strength]] = [
         (("strength", action), strength) for action, strength in task.strength.items()
     ]
@@ -88,7 +89,7 @@ def surface_problems(task: Task, path: str) -> list[tuple[Location, str]]:
     (:func:`ergofatigue.pipeline.strengths.strength_at_posture`).
     """
     problems = []
-    for loc, strength in _strength_entries(task):
+    for loc, strength in strength_entries(task):
         if strength.surface is None:
             continue
         try:

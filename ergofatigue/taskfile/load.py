@@ -14,7 +14,7 @@ from pydantic import ValidationError
 from ergofatigue.errors import Problem, TaskFileError
 from ergofatigue.taskfile import checks, yaml_fast
 from ergofatigue.taskfile.config import project_config, with_project_defaults, with_strength_set
-from ergofatigue.taskfile.reading import KeyLines, read_text
+from ergofatigue.taskfile.reading import KeyLines, beside_task, read_text
 from ergofatigue.taskfile.schema import Task
 from ergofatigue.taskfile.wording import line_of, problems_of
 from ergofatigue.taskfile.yaml_loading import load_yaml, too_many_values
@@ -86,6 +86,24 @@ def load_task(path: str | Path) -> Task:
     found = project_config(Path(os.path.realpath(path)).parent)
     task, strength_from_project = _load_task_file(path, text, found)
     return with_project_defaults(task, found, strength_from_project, str(path))
+
+
+def files_read(task: Task, path: str | Path) -> tuple[str, ...]:
+    """The real paths of every file that evaluating ``task`` (read from ``path``) reads: the
+    task file, its project config, its recording and its strength tables. An output must not
+    replace one of them."""
+    names: list[str | Path] = [path]
+    found = project_config(Path(os.path.realpath(path)).parent)
+    if found is not None:
+        names.append(found[1])
+    if task.motion is not None:
+        names.append(beside_task(path, task.motion.file))
+    names += [
+        beside_task(path, strength.surface.csv)
+        for _, strength in checks.strength_entries(task)
+        if strength.surface is not None and strength.surface.csv is not None
+    ]
+    return tuple(dict.fromkeys(os.path.realpath(name) for name in names))
 
 
 def _load_task_file(path: Path, text: str, found) -> tuple[Task, bool]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import stat
 import threading
 import xml.etree.ElementTree as ET
@@ -19,6 +20,8 @@ from tests.conftest import TASKS, run_cli, run_main
 #: means "report written"; the write is under test, not the verdict.
 DRILL = TASKS / "library" / "aerospace" / "fuselage-drilling-3.5kg-rest-60s.yaml"
 OLD = '{"old": "report"}\n'
+EXAMPLES = TASKS / "examples"
+SURFACE_CSV = "elbow-flexion-surface-male.csv"
 
 
 def evaluate_to(target, *extra: str) -> tuple[int, str]:
@@ -203,3 +206,52 @@ def test_terminal_tables_never_carry_an_escape_sequence(tmp_path):
     assert code == 2
     assert b"\x1b" not in stdout and b"\x00" not in stdout and b"\x07" not in stdout
     assert b"bad \\x00 \\x1b[31m red\\n" in stdout
+
+
+def _copy_example(tmp_path, task_name, *data_names):
+    for name in (task_name, *data_names):
+        shutil.copy(EXAMPLES / name, tmp_path / name)
+    return tmp_path / task_name
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["evaluate", "{task}", "-o", "{data}"],
+        ["evaluate", "{folder}", "-o", "{data}"],
+        ["evaluate", "{task}", "-f", "json", "-o", "{out}", "--junit", "{data}"],
+        ["schedule", "--task", "{task}", "-o", "{data}"],
+        ["compare", "--task", "{task}", "-o", "{data}"],
+        ["capability", "{task}", "-o", "{data}"],
+    ],
+)
+def test_no_output_replaces_a_strength_table_the_task_reads(tmp_path, argv):
+    task = _copy_example(tmp_path, "drilling-3.5kg-strength-surface.yaml", SURFACE_CSV)
+    data = tmp_path / SURFACE_CSV
+    before = data.read_bytes()
+    values = {"task": task, "folder": tmp_path, "data": data, "out": tmp_path / "r.json"}
+    _, stderr, code = run_main([a.format(**values) for a in argv])
+    assert code == 2, stderr
+    assert f"{data}: is one of the files the tasks read" in stderr.decode()
+    assert data.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([task.name, SURFACE_CSV])
+
+
+def test_no_trace_replaces_the_recording_it_comes_from(tmp_path):
+    task = _copy_example(tmp_path, "drilling-3.5kg-recording.yaml", "drilling-recording.csv")
+    recording = tmp_path / "drilling-recording.csv"
+    before = recording.read_bytes()
+    _, stderr, code = run_main(["evaluate", str(task), "--trace", str(recording)])
+    assert code == 2 and b"is one of the files the tasks read" in stderr
+    assert recording.read_bytes() == before
+
+
+@pytest.mark.parametrize("fmt", ["json", "markdown"])  # JSON is streamed: refused at the end
+def test_no_report_replaces_the_project_config(tmp_path, fmt):
+    config = tmp_path / "ergofatigue.toml"
+    config.write_text("criteria = [{percentile = 50, sustainable = true}]\n")
+    shutil.copy(DRILL, tmp_path / "t.yaml")
+    _, stderr, code = run_main(["evaluate", str(tmp_path), "-f", fmt, "-o", str(config)])
+    assert code == 2 and b"is one of the files the tasks read" in stderr
+    assert config.read_text() == "criteria = [{percentile = 50, sustainable = true}]\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ergofatigue.toml", "t.yaml"]
