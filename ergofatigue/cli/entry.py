@@ -7,6 +7,7 @@ import functools
 import importlib
 import os
 import sys
+import traceback
 from collections.abc import Callable, Iterable
 from typing import Annotated
 
@@ -154,8 +155,9 @@ def _run(argv: list[str] | None, given: list[str]) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
     except Exception as error:
-        if _STATE["debug"]:
-            raise
+        if _STATE["debug"]:  # the traceback, and still the exit code of an internal error
+            traceback.print_exc()
+            return EXIT_INTERNAL
         print(
             f"ergofatigue: internal error: {type(error).__name__}: {error} — please report "
             "this at the project's issue tracker (run with --debug for a traceback)",

@@ -53,8 +53,19 @@ def _table(path: Path) -> dict[str, Any] | None:
         raise TaskFileError.single(path, "", f"cannot read the project config: {error}") from None
     if path.name == CONFIG_NAME:
         return data
-    table = data.get("tool", {}).get("ergofatigue")
-    return table if isinstance(table, dict) else None
+    tool = data.get("tool", {})
+    if not isinstance(tool, dict):
+        raise TaskFileError.single(
+            path, "tool", "must be a table ([tool]), as pyproject.toml has it"
+        )
+    table = tool.get("ergofatigue")
+    if table is not None and not isinstance(table, dict):
+        raise TaskFileError.single(
+            path,
+            "tool.ergofatigue",
+            "must be a table ([tool.ergofatigue]) of the project's settings",
+        )
+    return table
 
 
 @functools.lru_cache(maxsize=256)

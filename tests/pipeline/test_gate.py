@@ -101,6 +101,20 @@ def test_pyproject_tool_table_is_a_project_config(tmp_path):
     assert report["tasks"][0]["criteria_policy"] == "project" and code == 1
 
 
+@pytest.mark.parametrize(
+    ("toml", "field"), [("tool = 5\n", "tool"), ("[tool]\nergofatigue = 5\n", "tool.ergofatigue")]
+)
+def test_a_pyproject_whose_tool_is_not_a_table_is_bad_input(tmp_path, toml, field):
+    """It was an internal error (exit 3), or ignored in silence for the built-in policy."""
+    (tmp_path / "pyproject.toml").write_text(toml)
+    task = tmp_path / "t.yaml"
+    task.write_text(DRILLING)
+    for command in ("evaluate", "validate"):
+        _, stderr, code = run_main([command, str(task)])
+        assert code == 2, stderr
+        assert f"{tmp_path / 'pyproject.toml'}: {field}: must be a table" in stderr.decode()
+
+
 def test_a_bad_project_config_is_bad_input_naming_the_config(tmp_path):
     (tmp_path / "ergofatigue.toml").write_text(
         "criteria = [{percentile = 50, sustainabl = true}]\n"

@@ -327,10 +327,13 @@ def test_an_internal_error_in_schedule_is_exit_code_3(capsys, monkeypatch):
     assert capsys.readouterr().err.startswith("ergofatigue: internal error: RuntimeError: boom")
 
 
-def test_debug_shows_the_traceback(capsys, monkeypatch):
+def test_debug_shows_the_traceback_and_keeps_exit_code_3(capsys, monkeypatch):
+    """Exit code 3 with --debug too: 1 would read as "a criterion is not met"."""
     monkeypatch.setattr(batch, "evaluate_fields_many", _boom)
-    with pytest.raises(RuntimeError, match="boom"):
-        cli.main(["--debug", "evaluate", str(VALID / "load-beyond-strength.yaml")])
+    code = cli.main(["--debug", "evaluate", str(VALID / "load-beyond-strength.yaml")])
+    err = capsys.readouterr().err
+    assert code == 3
+    assert "Traceback (most recent call last)" in err and "RuntimeError: boom" in err
 
 
 def test_debug_traceback_through_the_console_script(tmp_path):
@@ -349,7 +352,7 @@ def test_debug_traceback_through_the_console_script(tmp_path):
         "issue tracker (run with --debug for a traceback)"
     ]
     loud = _run_with_env(env, "--debug", "evaluate", task)
-    assert loud.returncode == 1 and b"Traceback (most recent call last)" in loud.stderr
+    assert loud.returncode == 3 and b"Traceback (most recent call last)" in loud.stderr
 
 
 def _run_with_env(env, *args):
