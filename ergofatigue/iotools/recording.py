@@ -309,13 +309,24 @@ def _header_entry(text: str, keys: dict, path: str, line_no: int) -> None:
             number = int(value)
         except ValueError:
             raise _problem(path, line_no, key, f"{value!r} is not a whole number") from None
-        keys["rows" if "rows" in key else "columns"] = number
-        keys["rows_line" if "rows" in key else "columns_line"] = line_no
+        _keep(keys, "rows" if "rows" in key else "columns", number, key, path, line_no)
     elif key == "indegrees":
         if value.lower() not in ("yes", "no"):
             raise _problem(path, line_no, "inDegrees", f"must be yes or no (got {value!r})")
-        keys["in_degrees"] = value.lower() == "yes"
-        keys["in_degrees_line"] = line_no
+        _keep(keys, "in_degrees", value.lower() == "yes", "inDegrees", path, line_no)
+
+
+def _keep(keys: dict, name: str, value, shown: str, path: str, line_no: int) -> None:
+    """Keep a header value and its line; the same key again with another value is refused
+    (which one the file means cannot be told)."""
+    if name in keys and keys[name] != value:
+        raise _problem(
+            path,
+            line_no,
+            shown,
+            f"contradicts line {keys[name + '_line']}, which gives another value",
+        )
+    keys[name], keys[name + "_line"] = value, line_no
 
 
 def _names(layout: _Layout) -> str:

@@ -65,7 +65,7 @@ from ergofatigue.pipeline.loading import (
     population_at,
     task_tool_distance_m,
 )
-from ergofatigue.pipeline.recording_loads import LoadPlan, torques_nm
+from ergofatigue.pipeline.recording_loads import LoadPlan, check_schedule_applies, torques_nm
 from ergofatigue.pipeline.strengths import surface_grid
 from ergofatigue.results.base import bounded
 from ergofatigue.results.recording import MotionMember, MotionResult, MotionRow
@@ -261,6 +261,7 @@ def evaluate_recording(
     spec = task.motion
     assert spec is not None
     recording = read_task_recording(recording_path(path, spec.file), spec)
+    check_schedule_applies(spec, recording, path)
     diff = differentiator(recording, spec)
     z, percentile = member_percentiles(task)
     time_s = recording.time_s

@@ -127,6 +127,21 @@ def _check_columns(columns: LoadColumns, recording: Recording) -> None:
         )
 
 
+def check_schedule_applies(spec: Motion, recording: Recording, path: str) -> None:
+    """Refuse a load segment that starts after the recording's last frame: it would never
+    apply, and the task would be judged without that load (often milliseconds written as
+    seconds)."""
+    end_s = float(recording.time_s[-1])
+    for i, segment in enumerate(spec.load_schedule or ()):
+        if segment.from_s > end_s:
+            raise TaskFileError.single(
+                path,
+                f"motion.load_schedule.{i}.from_s",
+                f"starts at {segment.from_s:g} s, after the recording ends ({end_s:g} s): "
+                "the load would never apply (times are the recording's, in seconds)",
+            )
+
+
 def _schedule_table(spec: Motion):
     """A load schedule as arrays to index by frame: one entry per segment, and an extra last
     entry (index -1) holding nothing, for the frames before the first segment."""

@@ -169,6 +169,13 @@ BAD_OPENSIM = {
         "does not say whether angles are in degrees",
     ),
     "inDegrees maybe": (dict(in_degrees="maybe"), None, 5, "inDegrees", "must be yes or no"),
+    "inDegrees twice, contradicting": (
+        dict(),
+        lambda text: text.replace("inDegrees=yes\n", "inDegrees=yes\ninDegrees=no\n"),
+        6,
+        "inDegrees",
+        "contradicts line 5",
+    ),
     "missing column": (
         dict(),
         lambda text: text.replace("r_elbow_flex", "r_elbow"),
