@@ -233,9 +233,19 @@ def loaded_population(
     if torques_nm is None:
         torques_nm = joint_torques_nm(task)
     joints, notes = loaded_joints(task, path, torques_nm)
+    unevaluated = unevaluated_loads(task, torques_nm)
+    if unevaluated and all(abs(j.torque_anatomical_nm) <= UNLOADED_NM for j in joints):
+        # Fail closed: a verdict on unloaded joints alone would pass a task nobody judged.
+        listed = ", ".join(f"{action} ({torque:.4g} N·m)" for action, torque in unevaluated)
+        raise TaskFileError.single(
+            path,
+            "unevaluated",
+            f"every loaded action is listed here ({listed}): nothing loaded is left to judge; "
+            "give the strength of at least one of them",
+        )
     z, percentile = member_percentiles(task)
     pop = population_at(joints, z, percentile, path, notes)
-    return dataclasses.replace(pop, unevaluated=unevaluated_loads(task, torques_nm))
+    return dataclasses.replace(pop, unevaluated=unevaluated)
 
 
 def unevaluated_loads(task: Task, torques_nm: dict[str, float]) -> tuple[tuple[str, float], ...]:

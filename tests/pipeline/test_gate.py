@@ -14,10 +14,11 @@ DRILLING = (ROOT / "tasks" / "drilling-3.5kg.yaml").read_text()
 OVERHEAD = """\
 name: overhead hold
 worker: {sex: male, height_m: 1.75, mass_kg: 75}
-posture: {shoulder_flexion: 150, elbow_flexion: 30}
+posture: {shoulder_flexion: 150, elbow_flexion: 90}
 loads: {held_mass_kg: 2.0}
 strength:
   elbow_flexion: {mean_nm: 75.1, sd_nm: 18.5}
+  elbow_extension: {mean_nm: 46.1, sd_nm: 11.4}
 cycle: {work_s: 20, rest_s: 40}
 """
 
@@ -208,6 +209,26 @@ def test_unevaluated_actions_are_reported(tmp_path):
     assert left["action"] == "shoulder_flexion" and left["torque_nm"] > 1.0
     assert {r["joint"] for r in result["rows"]} == {"elbow_flexion"}
     assert code in (0, 1)
+
+
+def test_a_task_whose_every_loaded_action_is_unevaluated_is_not_judged(tmp_path):
+    """Fail closed: with the shoulder and the elbow left out, only an unloaded forearm was
+    left, and the task passed on it (exit 0)."""
+    task = tmp_path / "t.yaml"
+    text = DRILLING.replace(
+        "strength:\n", "unevaluated: [shoulder_flexion, elbow_flexion]\nstrength:\n", 1
+    )
+    start, end = text.index("strength:\n"), text.index("cycle:")
+    text = (
+        text[:start] + "strength:\n  forearm_pronation: {mean_nm: 9.0, sd_nm: 2.0}\n" + text[end:]
+    )
+    task.write_text(text)
+    for command in ("evaluate", "validate"):
+        _, stderr, code = run_main([command, str(task)])
+        assert code == 2, stderr
+        assert "unevaluated: every loaded action is listed here (shoulder_flexion (" in (
+            stderr.decode()
+        )
 
 
 def test_an_unevaluated_action_with_a_strength_is_a_contradiction(tmp_path):
