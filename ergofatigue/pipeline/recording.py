@@ -65,7 +65,7 @@ from ergofatigue.pipeline.loading import (
     population_at,
     task_tool_distance_m,
 )
-from ergofatigue.pipeline.recording_loads import LoadPlan, check_schedule_applies, torques_nm
+from ergofatigue.pipeline.recording_loads import LoadPlan, schedule_notes, torques_nm
 from ergofatigue.pipeline.strengths import surface_grid
 from ergofatigue.results.base import bounded
 from ergofatigue.results.recording import MotionMember, MotionResult, MotionRow
@@ -261,7 +261,7 @@ def evaluate_recording(
     spec = task.motion
     assert spec is not None
     recording = read_task_recording(recording_path(path, spec.file), spec)
-    check_schedule_applies(spec, recording, path)
+    late_segments = schedule_notes(spec, recording, path)
     diff = differentiator(recording, spec)
     z, percentile = member_percentiles(task)
     time_s = recording.time_s
@@ -299,7 +299,7 @@ def evaluate_recording(
         if trace is not None:
             rows[rows == 0.0] = 0.0  # no "-0" in the trace
             trace.write(t, rows.T, capacities)
-    notes = [*recording.notes, *_unstrengthened(task, path, peaks)]
+    notes = [*recording.notes, *late_segments, *_unstrengthened(task, path, peaks)]
     notes += _flags(groups, recording, diff, z)
     return _evaluation(task, path, recording, diff, groups, z, percentile, last_strength, notes)
 

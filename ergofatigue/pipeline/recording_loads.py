@@ -127,19 +127,28 @@ def _check_columns(columns: LoadColumns, recording: Recording) -> None:
         )
 
 
-def check_schedule_applies(spec: Motion, recording: Recording, path: str) -> None:
-    """Refuse a load segment that starts after the recording's last frame: it would never
-    apply, and the task would be judged without that load (often milliseconds written as
-    seconds)."""
+def schedule_notes(spec: Motion, recording: Recording, path: str) -> list[str]:
+    """Refuse a load schedule whose every segment starts after the recording's last frame:
+    none would apply, and the task would be judged without its loads (often milliseconds
+    written as seconds). Segments after the end of a schedule that starts within the
+    recording (a shift's pattern longer than the recording) are only noted."""
+    segments = spec.load_schedule or ()
     end_s = float(recording.time_s[-1])
-    for i, segment in enumerate(spec.load_schedule or ()):
-        if segment.from_s > end_s:
-            raise TaskFileError.single(
-                path,
-                f"motion.load_schedule.{i}.from_s",
-                f"starts at {segment.from_s:g} s, after the recording ends ({end_s:g} s): "
-                "the load would never apply (times are the recording's, in seconds)",
-            )
+    late = [i for i, segment in enumerate(segments) if segment.from_s > end_s]
+    if not late:
+        return []
+    first = segments[late[0]].from_s
+    if late[0] == 0:
+        raise TaskFileError.single(
+            path,
+            "motion.load_schedule.0.from_s",
+            f"starts at {first:g} s, after the recording ends ({end_s:g} s): no segment of "
+            "the load schedule would apply (times are the recording's, in seconds)",
+        )
+    return [
+        f"{path}: {len(late)} of the {len(segments)} segments of motion.load_schedule start "
+        f"after the recording ends ({end_s:g} s), from {first:g} s on: they do not apply"
+    ]
 
 
 def _schedule_table(spec: Motion):

@@ -56,21 +56,25 @@ def test_a_recording_shorter_than_the_smoothing_window_is_refused(tmp_path):
         evaluate(load_task(task), str(task))
 
 
-def test_a_load_segment_after_the_recording_ends_is_refused(tmp_path, capsys):
-    """It would never apply, and the task would be judged without its load, exit 0: the
-    recording is 0.49 s long, the segment starts at 100 s (milliseconds meant as seconds)."""
+def test_a_load_schedule_that_starts_after_the_recording_ends_is_refused(tmp_path, capsys):
+    """No segment would apply, and the task would be judged without its loads, exit 0: the
+    recording is 0.49 s long, the schedule starts at 100 s (milliseconds meant as seconds)."""
     t, columns = _good(np.arange(50) * 0.01)
     write_csv(tmp_path / "r.csv", t, columns)
-    schedule = [{"from_s": 0.0, "held_mass_kg": 1.0}, {"from_s": 100.0, "held_mass_kg": 30.0}]
-    task = write_task(tmp_path, {"file": "r.csv", "load_schedule": schedule})
+    late = [{"from_s": 100.0, "held_mass_kg": 30.0}]
+    task = write_task(tmp_path, {"file": "r.csv", "load_schedule": late})
     for command in ("evaluate", "validate"):
         code, _, err = cli_in_process(capsys, command, task)
         assert code == 2
-        assert "motion.load_schedule.1.from_s: starts at 100 s, after the recording ends" in err
-    # A segment that starts within the recording applies.
-    schedule[1]["from_s"] = 0.3
+        assert "motion.load_schedule.0.from_s: starts at 100 s, after the recording ends" in err
+    # A schedule longer than the recording (a shift's pattern): the late segments are noted.
+    schedule = [{"from_s": 0.0, "held_mass_kg": 1.0}, {"from_s": 100.0, "held_mass_kg": 30.0}]
     task = write_task(tmp_path, {"file": "r.csv", "load_schedule": schedule})
-    assert evaluate(load_task(task), str(task)).motion is not None
+    result = evaluate(load_task(task), str(task))
+    assert any(
+        "1 of the 2 segments of motion.load_schedule start after the recording ends" in note
+        for note in result.notes
+    ), result.notes
 
 
 # ------------------------------------------------------------------------------ task fields
