@@ -31,6 +31,9 @@ BeyondRange = Literal["keep", "clamp"]
 #: Largest deviation of a time step from the recording's median step, as a fraction of it.
 #: Beyond it the recording is not uniform (a dropped frame is a 100 % step).
 MAX_STEP_JITTER = 0.01
+#: Steps within this fraction of the median step are uniform as they are: the stamps differ
+#: from a uniform grid only in the last digits of a double (0.01·i printed and read back).
+EXACT_STEP = 1e-6
 #: Most decimals looked for in printed time stamps (nanoseconds).
 MAX_DECIMALS = 9
 #: Time stamps lie within ±this [s] (about 31 years, the range of a load schedule's from_s):
@@ -161,12 +164,17 @@ def _rounded_grid(time_s: np.ndarray, median: float, resolution: float) -> bool:
 def uniform_time(
     time_s: np.ndarray, path: str, first_line: int, column: str, *, resample: bool
 ) -> tuple[np.ndarray, float, str | None, bool]:
-    """(time stamps, step [s], note, resampled?): the stamps as they are when uniform within
-    1 %, the uniform grid they round, or (``resample``) the median-step grid to interpolate
-    onto (module docstring); else refused as :func:`check_time` refuses them."""
+    """(time stamps, step [s], note, resampled?): the stamps as they are when uniform (to the
+    digits of a double), the uniform grid they round when they are rounded to their printed
+    precision, the stamps as they are when uniform within 1 % otherwise, or (``resample``) the
+    median-step grid to interpolate onto (module docstring); else refused as
+    :func:`check_time` refuses them."""
     median = _increasing(time_s, path, first_line, column)
-    if _first_jitter(time_s, median, MAX_STEP_JITTER * median) is None:
-        return time_s, median, None, False
+    if _first_jitter(time_s, median, EXACT_STEP * median) is None:
+        return time_s, median, None, False  # uniform but for the last digits of a double
+    within = _first_jitter(time_s, median, MAX_STEP_JITTER * median) is None
+    # Rounded stamps (60 Hz with 4 decimals: steps 0.0167 and 0.0166) are taken as the grid
+    # they round even when within 1 %: the median step is the rounded one, 0.2 % off.
     resolution = printed_resolution_s(time_s)
     if resolution is not None and _rounded_grid(time_s, median, resolution):
         grid = _fitted_grid(time_s)
@@ -176,6 +184,8 @@ def uniform_time(
             f"that fits them best, {step:.9g} s per frame"
         )
         return grid, step, note, False
+    if within:
+        return time_s, median, None, False
     if not resample:
         check_time(time_s, path, first_line, column)  # raises, naming the first bad step
     count = int(np.floor((time_s[-1] - time_s[0]) / median * (1 + 1e-12))) + 1

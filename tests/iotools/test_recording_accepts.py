@@ -52,19 +52,31 @@ def test_beyond_the_tolerance_is_refused_naming_it(tmp_path):
     assert "by more than motion.range_tolerance_deg = 2°" in problem.reason
 
 
-def test_time_stamps_rounded_to_three_decimals_at_60_hz_are_the_uniform_grid(tmp_path):
-    exact = np.arange(300) / 60.0
+@pytest.mark.parametrize(
+    ("rate_hz", "decimals"),
+    [(60, 3), (60, 4), (120, 6)],  # steps 6 %, 0.6 % and 0.01 % apart: beyond and within 1 %
+)
+def test_time_stamps_rounded_to_their_printed_precision_are_the_uniform_grid(
+    tmp_path, rate_hz, decimals
+):
+    """Within 1 % too: the median step of 60 Hz printed with 4 decimals is 0.0167 s, 0.2 %
+    off, and the derivatives with it."""
+    exact = np.arange(300) / rate_hz
     path = write_csv(
-        tmp_path / "r.csv", exact, {"elbow_flexion": 30 + 10 * np.sin(exact)}, time_fmt="%.3f"
+        tmp_path / "r.csv",
+        exact,
+        {"elbow_flexion": 30 + 10 * np.sin(exact)},
+        time_fmt=f"%.{decimals}f",
     )
-    printed = np.round(exact, 3)
-    assert {0.016, 0.017} == {round(float(v), 3) for v in np.diff(printed)}
+    unit = 10.0**-decimals
+    assert len({round(float(v) / unit) for v in np.diff(np.round(exact, decimals))}) == 2
     rec = read(path, _spec(tmp_path))
-    # The grid that fits the printed stamps: within their rounding of the true 60 Hz grid.
-    np.testing.assert_allclose(rec.time_s, exact, rtol=0, atol=0.5e-3)
-    assert rec.step_s == pytest.approx(1 / 60.0, rel=1e-5) and not rec.resampled
+    # The grid that fits the printed stamps: within their rounding of the true grid.
+    np.testing.assert_allclose(rec.time_s, exact, rtol=0, atol=0.5 * unit)
+    # The fit's step: its error, about the rounding over the recording's length.
+    assert rec.step_s == pytest.approx(1 / rate_hz, abs=unit / 300) and not rec.resampled
     assert np.ptp(np.diff(rec.time_s)) < 1e-12
-    assert "printed to 0.001 s" in rec.notes[0]
+    assert f"printed to {unit:g} s" in rec.notes[0]
 
 
 def test_a_dropped_frame_is_not_taken_for_rounding(tmp_path):
