@@ -220,7 +220,8 @@ def _run_failure(f0, mvc, t_s, dt_s, load_nm, a, b, p: FatigueParameters) -> flo
     cum = np.concatenate(([0.0], np.cumsum(load_nm[a:b] * dt_s[a:b])))
     f = f0 * np.exp(-p.k_per_s * cum / mvc)
     ell = load_nm[a:b] / mvc
-    failing = (f[:-1] < ell) | (f[1:] < ell)
+    # A frame of 0 s (the recording's last) holds no load: a peak on it is no failure.
+    failing = ((f[:-1] < ell) | (f[1:] < ell)) & (dt_s[a:b] > 0)
     if not failing.any():
         return None
     i = int(np.argmax(failing))
@@ -247,7 +248,8 @@ def advance_frames(
         state.index += (ell * integral).sum(axis=1) / SECONDS_PER_MINUTE
     pending = np.isnan(state.failure_s)
     if pending.any() and (before.min() < ell.max() or after.min() < ell.max()):
-        failing = ((before < ell) | (after < ell)) & pending[:, None]
+        # A frame of 0 s (the recording's last) holds no load: a peak on it is no failure.
+        failing = ((before < ell) | (after < ell)) & pending[:, None] & (dt_s > 0)
         for m in np.flatnonzero(failing.any(axis=1)):
             i = int(np.argmax(failing[m]))
             tau = 0.0

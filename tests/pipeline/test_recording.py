@@ -77,6 +77,27 @@ def test_a_load_schedule_that_starts_after_the_recording_ends_is_refused(tmp_pat
     ), result.notes
 
 
+@pytest.mark.parametrize("mode", MODES)
+def test_a_peak_on_the_last_frame_which_lasts_0_s_is_no_failure(tmp_path, mode):
+    """docs/recordings.md: the last frame ends the recording and a peak on it is not held.
+    30 kg on it alone (every member's strength exceeded) failed every member "at 0.99 s"; on
+    the last two frames it is held for 0.01 s and fails the members there."""
+    t, columns = _good()
+    held = np.full(t.size, 1.0)
+    for frames, fails in ((1, False), (2, True)):
+        held[-frames:] = 30.0
+        write_csv(tmp_path / "r.csv", t, {**columns, "m_kg": held})
+        section = {"file": "r.csv", "load_columns": {"held_mass_kg": "m_kg"}}
+        task = write_task(tmp_path, section, model={"recovery_mode": mode})
+        motion = evaluate(load_task(task), str(task)).motion
+        failures = [m.failure_time_s for m in motion.members]
+        if fails:
+            assert failures == pytest.approx([t[-2]] * len(Z)), failures
+        else:
+            assert failures == [None] * len(Z)
+            assert all(r.failure_time_s is None for r in motion.rows)
+
+
 # ------------------------------------------------------------------------------ task fields
 def _task_data(**motion_section):
     return {
