@@ -124,7 +124,20 @@ def schedule_task(
     task = task.model_copy(update={"cycle": task.cycle.model_copy(update=overrides)})
     pop = task_population(task, path)
     (m,) = metrics_of_blocks([(task, pop)])
-    return ScheduleResult.model_validate(schedule_fields(task, path, pop, m))
+    fields = schedule_fields(task, path, pop, m)
+    # evaluate names them in its criteria table; a schedule on its own says so here.
+    fields["notes"] = [*fields["notes"], *_unjudged_notes(pop)]
+    return ScheduleResult.model_validate(fields)
+
+
+def _unjudged_notes(pop: LoadedPopulation) -> list[str]:
+    """Loaded actions the task lists in ``unevaluated``: the schedule and any recommended duty
+    cycle leave them out."""
+    return [
+        f"not judged (listed in unevaluated): {action.replace('_', ' ')} carries "
+        f"{torque:.4g} N·m; the verdicts here leave it out"
+        for action, torque in pop.unevaluated
+    ]
 
 
 def duty_cycle_grid(
@@ -196,7 +209,7 @@ def duty_cycle_grid(
         min_margin_percent_mvc=100.0 * min_margin_fraction,
         min_margin_nm=min_margin_nm,
         models=models,
-        notes=schedule_caveats(task),
+        notes=[*schedule_caveats(task), *_unjudged_notes(pop)],
         recommended=None if choice is None else _recommendation(choice, works, required, shift),
     )
 

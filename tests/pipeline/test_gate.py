@@ -231,6 +231,25 @@ def test_a_task_whose_every_loaded_action_is_unevaluated_is_not_judged(tmp_path)
         )
 
 
+def test_schedule_names_the_unevaluated_actions_it_leaves_out(tmp_path):
+    """A schedule (and a grid's recommended duty cycle) judges the other joints only: it says
+    so, as evaluate does. It did not mention them at all."""
+    task = tmp_path / "overhead.yaml"
+    task.write_text(OVERHEAD + "unevaluated: [shoulder_flexion]\n")
+    single, _, code = run_main(["schedule", "--task", str(task), "-f", "json"])
+    grid, _, grid_code = run_main(
+        ["schedule", "--task", str(task), "--work", "10:60:10", "--rest", "0:60:30", "-f", "json"]
+    )
+    assert code in (0, 1) and grid_code in (0, 1)
+    for report in (json.loads(single), json.loads(grid)):
+        (note,) = [n for n in report["notes"] if "unevaluated" in n]
+        assert note.startswith("not judged (listed in unevaluated): shoulder flexion carries ")
+    table, _, _ = run_main(["schedule", "--task", str(task)])
+    assert "not judged (listed in unevaluated): shoulder flexion" in " ".join(
+        table.decode().split()
+    )
+
+
 def test_an_unevaluated_action_with_a_strength_is_a_contradiction(tmp_path):
     task = tmp_path / "t.yaml"
     task.write_text(DRILLING + "unevaluated: [elbow_flexion]\n")
