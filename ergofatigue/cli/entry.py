@@ -24,6 +24,7 @@ from ergofatigue.cli.output import (
 )
 from ergofatigue.errors import ErgofatigueError, TaskFileError
 from ergofatigue.iotools.atomic import Terminated, signals_end_the_run
+from ergofatigue.taskfile import located
 
 _APP_HELP = "Muscle fatigue and work–rest scheduling with the model of Ma et al."
 
@@ -139,7 +140,8 @@ def _run(argv: list[str] | None, given: list[str]) -> int:
         print(f"ergofatigue: error: {message}", file=sys.stderr)
         return EXIT_INPUT
     except TaskFileError as error:
-        print_problems(error.problems)
+        # Checks made after loading (schedule's, compare's…) know the field, not its line.
+        print_problems(located(error.problems))
         return EXIT_INPUT
     except ErgofatigueError as error:
         print(f"ergofatigue: error: {error}", file=sys.stderr)

@@ -200,6 +200,19 @@ def test_a_loaded_action_without_strength_is_an_error(tmp_path):
     assert "N·m" in line and "unevaluated" in line
 
 
+@pytest.mark.parametrize(
+    "argv", [["evaluate"], ["validate"], ["schedule", "--task"], ["compare", "--task"], ["capability"]]
+)
+def test_every_command_names_the_line_of_a_missing_strength(tmp_path, argv):
+    """schedule, compare and capability printed the field without the line evaluate gives."""
+    task = tmp_path / "overhead.yaml"
+    task.write_text(OVERHEAD)
+    line = OVERHEAD.splitlines().index("strength:") + 1
+    _, stderr, code = run_main([*argv, str(task)])
+    assert code == 2
+    assert f"{task}:{line}: strength.shoulder_flexion: required:" in stderr.decode()
+
+
 def test_unevaluated_actions_are_reported(tmp_path):
     task = tmp_path / "overhead.yaml"
     task.write_text(OVERHEAD + "unevaluated: [shoulder_flexion]\n")
