@@ -148,7 +148,8 @@ def _outside(grid: SurfaceGrid, angles: np.ndarray, outside: np.ndarray) -> str:
     value = float(angles.reshape(-1, len(grid.axes))[row, i])
     points = grid.points_deg[i]
     return (
-        f"the posture's {grid.axes[i]} = {value:g}° is outside the table's grid "
+        # Every digit of the angle: 90.0000001 shown as "90" would contradict the grid's edge.
+        f"the posture's {grid.axes[i]} = {value:.15g}° is outside the table's grid "
         f"({points[0]:g}° to {points[-1]:g}°); extend the table, or set clamp: true to use "
         "the grid's edge"
     )

@@ -122,7 +122,8 @@ def _check_columns(columns: LoadColumns, recording: Recording) -> None:
         raise TaskFileError.single(
             recording.path,
             name,
-            f"{what} must be within {low:g} to {high:g} {unit} (got {values[i]:g}{at})",
+            # Every digit of the value: 100.0001 kg shown as "100" would contradict the bound.
+            f"{what} must be within {low:g} to {high:g} {unit} (got {values[i]:.15g}{at})",
             None if recording.resampled else recording.first_line + i,
         )
 

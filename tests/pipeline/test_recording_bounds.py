@@ -89,6 +89,8 @@ def _loaded(path):
         ({"held_mass_kg": "load"}, -1.0, "a held mass must be within 0 to 100 kg (got -1)"),
         ({"force_along_forearm_n": "load"}, 1e308, "a force must be within -10000 to 10000 N"),
         ({"force_on_hand_base_n": ["zero", "zero", "load"]}, -1e5, "(got -100000)"),
+        # Every digit: "(got 100)" would contradict the bound of 100 kg.
+        ({"held_mass_kg": "load"}, 100.0001, "within 0 to 100 kg (got 100.0001)"),
     ],
 )
 def test_load_columns_beyond_the_task_files_bounds_are_refused(

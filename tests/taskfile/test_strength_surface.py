@@ -88,6 +88,14 @@ def test_posture_outside_the_grid_is_one_line_exit_2(tmp_path, cli):
     with pytest.raises(TaskFileError) as error:
         load_task(path)
     assert str(error.value) == problem
+    # Just beyond the edge: every digit, not "90° is outside … (0° to 90°)".
+    path = _task_with(
+        tmp_path,
+        "{axes: [elbow_flexion, shoulder_flexion], csv: elbow.csv}",
+        posture="{shoulder_flexion: 30, elbow_flexion: 90.0000001}",
+    )
+    with pytest.raises(TaskFileError, match=r"elbow_flexion = 90\.0000001° is outside"):
+        load_task(path)
 
 
 def test_clamp_uses_the_edge_and_says_so(tmp_path, cli):
@@ -145,8 +153,9 @@ def test_bad_csv_is_named_with_line_and_reason(tmp_path, csv_text, words):
         ("{sd_nm: 5}", "needs mean_nm"),
         (
             "{surface: {axes: [elbow_flexion], rows: [[0, 50, 5], [90, 60, 5]], csv: a.csv}}",
-            "either as rows or as a csv",
+            "either as rows or as a csv file, not both",
         ),
+        ("{surface: {axes: [elbow_flexion]}}", "give the table, as rows or as a csv file"),
         (
             "{surface: {axes: [elbow_flexion, elbow_flexion], rows: [[0, 0, 50, 5], [9, 9, 6, 5]]}}",
             "more than once",

@@ -130,7 +130,9 @@ class StrengthSurface(_Model):
 
     @model_validator(mode="after")
     def _one_table(self) -> StrengthSurface:
-        if (self.rows is None) == (self.csv is None):
+        if self.rows is None and self.csv is None:
+            raise ValueError("give the table, as rows or as a csv file")
+        if self.rows is not None and self.csv is not None:
             raise ValueError("give the table either as rows or as a csv file, not both")
         if self.rows is not None:
             grid_from_rows(self.axes, self.rows)  # raises ValueError on a malformed table
