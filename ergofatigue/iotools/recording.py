@@ -37,7 +37,7 @@ import numpy as np
 from ergofatigue.body.joints import JOINTS
 from ergofatigue.errors import Problem, TaskFileError
 from ergofatigue.iotools import fast_decimal
-from ergofatigue.iotools.coordinates import CoordinateMap
+from ergofatigue.iotools.coordinates import SHOULDER_JOINTS, CoordinateMap
 from ergofatigue.iotools.recording_checks import BeyondRange, check_range, uniform_time
 
 RecordingFormat = Literal["csv", "opensim"]
@@ -161,6 +161,7 @@ def read_recording(
         raise _problem(path, None, "", f"cannot read the recording: {error.strerror}") from None
     layout = _read_header(io.BytesIO(data), str(path), fmt)
     cmap = _coordinate_map(time_column, coordinates, layout, str(path))
+    _check_signs_apply(cmap, str(path))
     for name in extra_columns:
         if name not in layout.names:
             raise _problem(
@@ -370,6 +371,23 @@ def _coordinate_map(
         )
     base = coordinates or CoordinateMap()
     return CoordinateMap(mapping, None, base.negate, base.offset_deg)
+
+
+def _check_signs_apply(cmap: CoordinateMap, path: str) -> None:
+    """Refuse a sign or offset for a joint no column is mapped to: it would not apply, in
+    silence (an offset meant for another joint, or a column that is not there)."""
+    mapped = set(cmap.columns) | (set(SHOULDER_JOINTS) if cmap.isb else set())
+    asked = [("motion.negate", j) for j in sorted(cmap.negate)]
+    asked += [("motion.offset_deg", j) for j, offset in cmap.offset_deg.items() if offset]
+    for option, joint in asked:
+        if joint not in mapped:
+            raise _problem(
+                path,
+                None,
+                f"{option}.{joint}",
+                f"no column of this recording is mapped to {joint}, so this would not apply "
+                f"(mapped: {', '.join(j for j in JOINTS if j in mapped) or 'none'})",
+            )
 
 
 def _degrees_per_unit(declared: AngleUnit | None, layout: _Layout, path: str) -> float:

@@ -117,6 +117,28 @@ def test_offset_and_negate_per_column(tmp_path):
     assert rec.angles_deg["elbow_flexion"][0] == 90.0  # −(−30) + 60
 
 
+@pytest.mark.parametrize(
+    ("section", "field"),
+    [
+        ({"negate": ["forearm_pronation"]}, "motion.negate.forearm_pronation"),
+        ({"offset_deg": {"forearm_pronation": 100.0}}, "motion.offset_deg.forearm_pronation"),
+    ],
+)
+def test_a_sign_or_offset_for_a_joint_without_a_column_is_refused(tmp_path, section, field):
+    """It was ignored in silence (an offset meant for another joint, or a missing column)."""
+    t = np.arange(100) * 0.01
+    write_csv(tmp_path / "r.csv", t, {"a": np.full(100, 10.0), "b": np.full(100, 30.0)})
+    columns = {"shoulder_flexion": "a", "elbow_flexion": "b"}
+    with pytest.raises(TaskFileError) as error:
+        read(tmp_path / "r.csv", _spec(tmp_path, columns=columns, **section))
+    (problem,) = error.value.problems
+    assert problem.field == field
+    assert "no column of this recording is mapped to forearm_pronation" in problem.reason
+    assert "mapped: shoulder_flexion, elbow_flexion" in problem.reason
+    # An offset of 0 changes nothing: accepted.
+    read(tmp_path / "r.csv", _spec(tmp_path, columns=columns, offset_deg={"forearm_pronation": 0}))
+
+
 def _hamner_like(tmp_path, side="r"):
     t = np.arange(120) / 120.0
     columns = {
