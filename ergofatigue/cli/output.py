@@ -42,6 +42,39 @@ class ReaderLeft(Exception):
     """stdout's reader left mid-report (``ergofatigue ... | head``): end quietly, code 0."""
 
 
+#: Suffixes that name a kind of file, and what it holds: an output that writes another kind
+#: under such a name is refused (a CI step would parse a table as JUnit, a batch would read
+#: a report named .yaml as a task).
+_SUFFIX_KINDS = {
+    **dict.fromkeys((".json", ".csv", ".md", ".markdown"), "a report"),
+    ".xml": "JUnit XML",
+    **dict.fromkeys((".png", ".svg", ".pdf"), "a figure"),
+    **dict.fromkeys(TASK_SUFFIXES, "a task"),
+}
+#: What each output option writes, as _SUFFIX_KINDS names it, and the suffixes it may take of
+#: those (its own kind's; unknown suffixes are free).
+_OPTION_KINDS = {
+    "output": ("a report", ("a report",)),
+    "junit": ("JUnit XML", ("JUnit XML",)),
+    "trace": ("CSV", ()),
+    "plot_data": ("CSV", ()),
+}
+
+
+def _check_suffix(option: str, path: Path) -> None:
+    suffix = path.suffix.lower()
+    kind = _SUFFIX_KINDS.get(suffix)
+    if option not in _OPTION_KINDS or kind is None or suffix == ".csv":
+        return
+    writes, allowed = _OPTION_KINDS[option]
+    if kind not in allowed:
+        flag = "--" + option.replace("_", "-")
+        hint = " (JUnit XML is --junit FILE)" if kind == "JUnit XML" else ""
+        raise ErgofatigueError(
+            f"{flag} {path}: a {suffix} file holds {kind}, but {flag} writes {writes}{hint}"
+        )
+
+
 def output_format(fmt: Format | None, output: Path | None) -> Format:
     """``--format``, or without it the format that ``--output``'s suffix names (``.json``,
     ``.csv``, ``.md``), else a table. A format that contradicts the suffix is refused."""
@@ -60,7 +93,8 @@ def output_format(fmt: Format | None, output: Path | None) -> Format:
 def check_outputs(inputs: Iterable[Path], **targets: Path | None) -> None:
     """Refuse, before any work, output files that cannot take the report
     (:func:`~ergofatigue.iotools.atomic.check_target`), that are one of the run's inputs
-    (a task file given, or one a given folder holds) or that are another output."""
+    (a task file given, or one a given folder holds), that are another output, or whose
+    suffix names another kind of file (a table as ``.xml``, a CSV trace as ``.json``)."""
     given = {option: path for option, path in targets.items() if path is not None}
     seen: dict[str, str] = {}
     folders: list[str] = []
@@ -79,6 +113,8 @@ def check_outputs(inputs: Iterable[Path], **targets: Path | None) -> None:
             raise ErgofatigueError(
                 f"{flag} {path}: is one of the task files read; the report would replace it"
             )
+    for option, path in given.items():  # after the checks above, whose words say more
+        _check_suffix(option, path)
 
 
 def check_not_read(reads: Iterable[str], **targets: Path | None) -> None:

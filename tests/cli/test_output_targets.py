@@ -255,3 +255,43 @@ def test_no_report_replaces_the_project_config(tmp_path, fmt):
     assert code == 2 and b"is one of the files the tasks read" in stderr
     assert config.read_text() == "criteria = [{percentile = 50, sustainable = true}]\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["ergofatigue.toml", "t.yaml"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (
+            ["evaluate", "{drill}", "-o", "{tmp}/r.xml"],
+            "holds JUnit XML, but --output writes a report",
+        ),
+        (
+            ["evaluate", "{drill}", "-o", "{tmp}/r.yaml"],
+            "holds a task, but --output writes a report",
+        ),
+        (["schedule", "-o", "{tmp}/r.png"], "holds a figure, but --output writes a report"),
+        (["evaluate", "{drill}", "--junit", "{tmp}/j.json"], "--junit writes JUnit XML"),
+        (["schedule", "--plot-data", "{tmp}/p.png"], "--plot-data writes CSV"),
+        (["evaluate", "{recording}", "--trace", "{tmp}/t.json"], "--trace writes CSV"),
+    ],
+)
+def test_an_output_named_as_another_kind_of_file_is_refused(tmp_path, argv, words):
+    """`-o report.xml` wrote a text table a CI step would parse as JUnit; a CSV trace could be
+    named .json, a report .yaml (a batch would then read it as a task)."""
+    values = {
+        "drill": DRILL,
+        "tmp": tmp_path,
+        "recording": EXAMPLES / "drilling-3.5kg-recording.yaml",
+    }
+    _, stderr, code = run_main([a.format(**values) for a in argv])
+    assert code == 2 and words in stderr.decode(), stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_unknown_suffixes_and_their_own_kinds_are_free(tmp_path):
+    for argv in (
+        ["evaluate", str(DRILL), "-o", str(tmp_path / "report.txt")],
+        ["evaluate", str(DRILL), "--junit", str(tmp_path / "j.xml"), "-o", str(tmp_path / "r.md")],
+        ["schedule", "--task", str(DRILL), "--plot-data", str(tmp_path / "p.csv")],
+    ):
+        assert run_main(argv)[2] == 0, argv
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["j.xml", "p.csv", "r.md", "report.txt"]
