@@ -29,6 +29,10 @@ _ATTRIBUTE_CHARS = re.compile('[&<>"\r\n\t]')
 _TEXT_CHARS = re.compile("[&<>]")
 
 
+#: The ``<skipped>`` message of a task that opts out of every criterion.
+NOT_JUDGED = "criteria: [] (not judged)"
+
+
 def xml_text(text: str) -> str:
     """``text`` with every character XML cannot hold written as a visible escape."""
     return _NOT_XML.sub(lambda m: repr(m.group())[1:-1], text)
@@ -64,14 +68,15 @@ def _case(
         lines.append("      </properties>")
     if child is not None:
         tag, child_attributes, text = child
-        lines.append(f"      <{tag}{_attributes(child_attributes)}>{_text(text)}</{tag}>")
+        opened = f"      <{tag}{_attributes(child_attributes)}"
+        lines.append(f"{opened} />" if not text else f"{opened}>{_text(text)}</{tag}>")
     lines.append("    </testcase>")
     return "\n".join(lines)
 
 
 def junit_xml(checked: Iterable[Checked], suite_name: str = "ergofatigue") -> str:
     """The batch as a JUnit ``<testsuites>`` document (the schema Jenkins and GitLab read)."""
-    cases, failures, errors = [], 0, 0
+    cases, failures, errors, skipped = [], 0, 0, 0
     for file in checked:
         attributes = {"classname": suite_name, "file": str(file.path)}
         child = None
@@ -94,9 +99,12 @@ def junit_xml(checked: Iterable[Checked], suite_name: str = "ergofatigue") -> st
                 failures += 1
                 unmet = {"message": file.unmet[0], "type": "criterion not met"}
                 child = ("failure", unmet, "\n".join(file.unmet))
+            elif file.policy == "none":  # `criteria: []`: judged by nothing, so no pass
+                skipped += 1
+                child = ("skipped", {"message": NOT_JUDGED}, "")
         cases.append(_case(attributes, properties, child))
     counts = {"tests": str(len(cases)), "failures": str(failures), "errors": str(errors)}
-    suite = _attributes({"name": suite_name, **counts, "skipped": "0"})
+    suite = _attributes({"name": suite_name, **counts, "skipped": str(skipped)})
     lines = [
         "<?xml version='1.0' encoding='utf-8'?>",
         f"<testsuites{_attributes({'name': suite_name, **counts})}>",

@@ -59,6 +59,12 @@ def test_empty_criteria_opt_out_explicitly(tmp_path):
     report, _, code = _evaluate(task)
     assert report["tasks"][0]["criteria_policy"] == "none"
     assert report["tasks"][0]["criteria"] == [] and code == 0
+    # In JUnit the opt-out is a skipped test, not a pass: nothing judged it.
+    junit = tmp_path / "j.xml"
+    assert run_main(["evaluate", str(task), "--junit", str(junit)])[2] == 0
+    xml = junit.read_text()
+    assert '<skipped message="criteria: [] (not judged)" />' in xml
+    assert 'tests="1" failures="0" errors="0" skipped="1"' in xml
 
 
 def test_the_task_s_own_criteria_win(tmp_path):
@@ -201,7 +207,8 @@ def test_a_loaded_action_without_strength_is_an_error(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "argv", [["evaluate"], ["validate"], ["schedule", "--task"], ["compare", "--task"], ["capability"]]
+    "argv",
+    [["evaluate"], ["validate"], ["schedule", "--task"], ["compare", "--task"], ["capability"]],
 )
 def test_every_command_names_the_line_of_a_missing_strength(tmp_path, argv):
     """schedule, compare and capability printed the field without the line evaluate gives."""

@@ -16,7 +16,7 @@ from tests.batched import examples, many
 
 def reference_junit_xml(checked, suite_name: str = "ergofatigue") -> str:
     """The same document through ElementTree (the writer before it was made light)."""
-    cases, failures, errors = [], 0, 0
+    cases, failures, errors, skipped = [], 0, 0, 0
     for file in checked:
         case = ET.Element("testcase", classname=suite_name, file=xml_text(str(file.path)))
         if file.problems:
@@ -39,10 +39,13 @@ def reference_junit_xml(checked, suite_name: str = "ergofatigue") -> str:
                     case, "failure", message=xml_text(file.unmet[0]), type="criterion not met"
                 )
                 failure.text = xml_text("\n".join(file.unmet))
+            elif file.policy == "none":
+                skipped += 1
+                ET.SubElement(case, "skipped", message="criteria: [] (not judged)")
         cases.append(case)
     counts = {"tests": str(len(cases)), "failures": str(failures), "errors": str(errors)}
     root = ET.Element("testsuites", name=suite_name, **counts)
-    suite = ET.SubElement(root, "testsuite", name=suite_name, **counts, skipped="0")
+    suite = ET.SubElement(root, "testsuite", name=suite_name, **counts, skipped=str(skipped))
     suite.extend(cases)
     ET.indent(root)
     return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
@@ -54,7 +57,16 @@ files = st.one_of(
     st.builds(
         Checked, names, names, st.tuples(), st.lists(problems, min_size=1, max_size=3).map(tuple)
     ),
-    st.builds(Checked, names, names, st.lists(names, max_size=3).map(tuple), st.tuples()),
+    st.builds(
+        Checked,
+        names,
+        names,
+        st.lists(names, max_size=3).map(tuple),
+        st.tuples(),
+        st.sampled_from(["task", "project", "built-in"]),
+    ),
+    # criteria: [] (policy "none"): nothing is judged, so nothing is unmet.
+    st.builds(Checked, names, names, st.tuples(), st.tuples(), st.just("none")),
 )
 
 
