@@ -5,7 +5,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +13,7 @@ from pydantic import ValidationError
 from ergofatigue.errors import Problem, TaskFileError
 from ergofatigue.taskfile import checks, yaml_fast
 from ergofatigue.taskfile.config import project_config, with_project_defaults, with_strength_set
-from ergofatigue.taskfile.reading import KeyLines, beside_task, read_text
+from ergofatigue.taskfile.reading import KeyLines, beside_task, read_text, real_path
 from ergofatigue.taskfile.schema import Task
 from ergofatigue.taskfile.wording import line_of, problems_of
 from ergofatigue.taskfile.yaml_loading import load_yaml, too_many_values
@@ -83,7 +82,7 @@ def load_task(path: str | Path) -> Task:
     # Read first: a file that cannot be read (a symlink loop, a name over the length limit)
     # is reported as such, not by the folder lookup below.
     text = read_text(path)
-    found = project_config(Path(os.path.realpath(path)).parent)
+    found = project_config(Path(real_path(path)).parent)
     task, strength_from_project = _load_task_file(path, text, found)
     return with_project_defaults(task, found, strength_from_project, str(path))
 
@@ -93,7 +92,7 @@ def files_read(task: Task, path: str | Path) -> tuple[str, ...]:
     task file, its project config, its recording and its strength tables. An output must not
     replace one of them."""
     names: list[str | Path] = [path]
-    found = project_config(Path(os.path.realpath(path)).parent)
+    found = project_config(Path(real_path(path)).parent)
     if found is not None:
         names.append(found[1])
     if task.motion is not None:
@@ -103,7 +102,7 @@ def files_read(task: Task, path: str | Path) -> tuple[str, ...]:
         for _, strength in checks.strength_entries(task)
         if strength.surface is not None and strength.surface.csv is not None
     ]
-    return tuple(dict.fromkeys(os.path.realpath(name) for name in names))
+    return tuple(dict.fromkeys(real_path(name) for name in names))
 
 
 def _load_task_file(path: Path, text: str, found) -> tuple[Task, bool]:

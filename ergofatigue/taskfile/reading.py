@@ -6,6 +6,7 @@ where there is one) and the reason.
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 from pathlib import Path
@@ -76,6 +77,21 @@ def _check_utf8_name(name: str) -> None:
         raise TaskFileError.single(
             name, "", f"the file's path is not valid UTF-8 (byte 0x{byte:02x}); rename it"
         ) from None
+
+
+@functools.lru_cache(maxsize=4096)
+def _real_folder(folder: str) -> str:
+    return os.path.realpath(folder)
+
+
+def real_path(path: str | Path) -> str:
+    """:func:`os.path.realpath` of a file, its folder resolved once per folder: a batch reads
+    thousands of files from a few folders, and resolving each path walks every component."""
+    path = os.fspath(path)
+    if os.path.islink(path):
+        return os.path.realpath(path)
+    folder, name = os.path.split(os.path.abspath(path))
+    return os.path.join(_real_folder(folder), name)
 
 
 def beside_task(task_path: str | Path, file: str) -> Path:
