@@ -152,7 +152,8 @@ def write_plot(figure, plot: Path | None, plot_data: Path | None) -> None:
 
 
 def print_problems(problems: Iterable[Problem]) -> None:
-    for problem in problems:
+    """Each problem once: a folder's tasks that share a bad project config share its problem."""
+    for problem in dict.fromkeys(problems):
         print(problem, file=sys.stderr)
 
 

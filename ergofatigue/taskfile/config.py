@@ -81,13 +81,8 @@ def project_config(folder: Path) -> tuple[ProjectConfig, str] | None:
                 continue
             try:
                 return ProjectConfig.model_validate(table), str(path)
-            except ValidationError as error:
-                raise TaskFileError(
-                    [
-                        Problem(str(path), ".".join(map(str, e["loc"])), e["msg"])
-                        for e in error.errors()
-                    ]
-                ) from None
+            except ValidationError as error:  # worded as a task file's (no lines: TOML)
+                raise TaskFileError(problems_of(str(path), table, {}, error)) from None
     return None
 
 

@@ -130,7 +130,13 @@ def test_a_bad_project_config_is_bad_input_naming_the_config(tmp_path):
     task.write_text(DRILLING)
     _, stderr, code = run_main(["evaluate", str(task)])
     assert code == 2
-    assert f"{tmp_path / 'ergofatigue.toml'}: criteria.0.sustainabl:" in stderr.decode()
+    expected = f"{tmp_path / 'ergofatigue.toml'}: criteria.0.sustainabl: unknown field"
+    assert expected in stderr.decode()
+    assert "did you mean 'sustainable'?" in stderr.decode()  # worded as a task file's
+    # A folder's tasks share the config: its problem is printed once.
+    (tmp_path / "u.yaml").write_text(DRILLING)
+    _, stderr, code = run_main(["evaluate", str(tmp_path)])
+    assert code == 2 and stderr.decode().count(expected) == 1
 
 
 @pytest.mark.parametrize(
