@@ -7,6 +7,7 @@ import textwrap
 
 import pytest
 
+from ergofatigue.pipeline import batch
 from tests.conftest import ROOT, run_main
 
 DRILLING = (ROOT / "tasks" / "drilling-3.5kg.yaml").read_text()
@@ -192,7 +193,6 @@ def test_a_stop_iteration_in_a_chunk_is_an_internal_error_not_the_end_of_the_bat
 ):
     """map() would take a StopIteration raised inside evaluate_chunk for its own end, and the
     batch would end early in silence."""
-    from ergofatigue.pipeline import batch
 
     def broken(chunk):
         raise StopIteration
