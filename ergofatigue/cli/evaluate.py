@@ -88,7 +88,7 @@ def evaluate(
             _stream_json(outcomes, checked, output, refuse_replacing_what_was_read)
         else:
             outcomes = list(outcomes)
-    refuse_replacing_what_was_read()  # before any other output is written
+            refuse_replacing_what_was_read()  # before any output is written
     # The problems after the files are read (and a streamed report is whole): stdout and
     # stderr logged together still hold the report in one piece.
     print_problems(p for c in checked for p in c.problems)
@@ -155,7 +155,8 @@ def _stream_json(
     before_commit: Callable[[], None],
 ) -> None:
     """The JSON report, task by task, to ``output`` or stdout; ``before_commit`` runs once
-    every task is read, before the report replaces ``output`` (it may refuse, by raising)."""
+    every task is read, before the report replaces ``output`` and before any other output
+    is written (it may refuse, by raising)."""
 
     def write(stream) -> None:
         jsons = (o.report_json for o in outcomes if o.report_json is not None)
@@ -174,6 +175,7 @@ def _stream_json(
             binary = getattr(sys.stdout, "buffer", None) or _TextSink(sys.stdout)
             write(binary)
             binary.flush()
+            before_commit()
         except BrokenPipeError:
             # Not an OSError from here on: click would turn it into exit code 1.
             raise ReaderLeft from None

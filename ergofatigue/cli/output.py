@@ -46,29 +46,35 @@ class ReaderLeft(Exception):
 #: under such a name is refused (a CI step would parse a table as JUnit, a batch would read
 #: a report named .yaml as a task).
 _SUFFIX_KINDS = {
-    **dict.fromkeys((".json", ".csv", ".md", ".markdown"), "a report"),
+    **dict.fromkeys((".json", ".md", ".markdown"), "a report"),
+    ".csv": "CSV",
     ".xml": "JUnit XML",
     **dict.fromkeys((".png", ".svg", ".pdf"), "a figure"),
     **dict.fromkeys(TASK_SUFFIXES, "a task"),
 }
-#: What each output option writes, as _SUFFIX_KINDS names it, and the suffixes it may take of
-#: those (its own kind's; unknown suffixes are free).
+#: What each output option writes, and the kinds of _SUFFIX_KINDS its name may have (unknown
+#: suffixes are free). ``--plot`` checks its own suffix (:func:`check_plot`).
 _OPTION_KINDS = {
-    "output": ("a report", ("a report",)),
+    "output": ("a report", ("a report", "CSV")),
     "junit": ("JUnit XML", ("JUnit XML",)),
-    "trace": ("CSV", ()),
-    "plot_data": ("CSV", ()),
+    "trace": ("CSV", ("CSV",)),
+    "plot_data": ("CSV", ("CSV",)),
 }
+
+
+def _flag(option: str) -> str:
+    """The command-line spelling of an output option (``plot_data`` -> ``--plot-data``)."""
+    return "--" + option.replace("_", "-")
 
 
 def _check_suffix(option: str, path: Path) -> None:
     suffix = path.suffix.lower()
     kind = _SUFFIX_KINDS.get(suffix)
-    if option not in _OPTION_KINDS or kind is None or suffix == ".csv":
+    if option not in _OPTION_KINDS or kind is None:
         return
     writes, allowed = _OPTION_KINDS[option]
     if kind not in allowed:
-        flag = "--" + option.replace("_", "-")
+        flag = _flag(option)
         hint = " (JUnit XML is --junit FILE)" if kind == "JUnit XML" else ""
         raise ErgofatigueError(
             f"{flag} {path}: a {suffix} file holds {kind}, but {flag} writes {writes}{hint}"
@@ -102,7 +108,7 @@ def check_outputs(inputs: Iterable[Path], **targets: Path | None) -> None:
     for path in inputs:
         (folders if is_folder(path) else files).append(os.path.realpath(path))
     for option, path in given.items():
-        flag = "--" + option.replace("_", "-")
+        flag = _flag(option)
         check_target(path)
         real = os.path.realpath(path)
         if real in seen:
@@ -124,9 +130,8 @@ def check_not_read(reads: Iterable[str], **targets: Path | None) -> None:
     read = set(reads)
     for option, path in targets.items():
         if path is not None and os.path.realpath(path) in read:
-            flag = "--" + option.replace("_", "-")
             raise ErgofatigueError(
-                f"{flag} {path}: is one of the files the tasks read (a recording, a strength "
+                f"{_flag(option)} {path}: is one of the files the tasks read (a recording, a strength "
                 "table or a project config); the output would replace it"
             )
 

@@ -219,7 +219,7 @@ def _copy_example(tmp_path, task_name, *data_names):
     [
         ["evaluate", "{task}", "-o", "{data}"],
         ["evaluate", "{folder}", "-o", "{data}"],
-        ["evaluate", "{task}", "-f", "json", "-o", "{out}", "--junit", "{data}"],
+        ["evaluate", "{task}", "-f", "json", "-o", "{out}", "--plot-data", "{data}"],
         ["schedule", "--task", "{task}", "-o", "{data}"],
         ["compare", "--task", "{task}", "-o", "{data}"],
         ["capability", "{task}", "-o", "{data}"],
@@ -270,6 +270,7 @@ def test_no_report_replaces_the_project_config(tmp_path, fmt):
         ),
         (["schedule", "-o", "{tmp}/r.png"], "holds a figure, but --output writes a report"),
         (["evaluate", "{drill}", "--junit", "{tmp}/j.json"], "--junit writes JUnit XML"),
+        (["evaluate", "{drill}", "--junit", "{tmp}/j.csv"], "holds CSV, but --junit writes"),
         (["schedule", "--plot-data", "{tmp}/p.png"], "--plot-data writes CSV"),
         (["evaluate", "{recording}", "--trace", "{tmp}/t.json"], "--trace writes CSV"),
     ],
